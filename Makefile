@@ -1,0 +1,106 @@
+# hfdm: helicopter flight data monitoring inside SQLite.
+#
+#   make          build the extension (build/hfdm.so) and the tools
+#   make test     build everything and run every test (plain, then ASan+UBSan)
+#   make bench    run the benchmarks (not part of the tests)
+#   make demo     install missing packages (as root), build, run the demo
+#
+# model/ is plain C (no SQLite); ext/ adapts SQL values to it; tools/ are
+# command-line programs over model/. Every file is picked up by wildcard, so a
+# new model file, tool or unit test needs no edit here.
+
+CC      ?= cc
+OPT     ?= -O2
+CFLAGS  ?= $(OPT) -g
+WARN     = -std=c11 -Wall -Wextra -Werror -pedantic -D_DEFAULT_SOURCE
+B       ?= build
+SAN     ?=
+
+ALL_CFLAGS = $(WARN) $(CFLAGS) $(SAN) -fPIC -Imodel
+SUNDIALS   = -lsundials_cvode -lsundials_kinsol -lsundials_nvecserial \
+             -lsundials_sunlinsoldense -lsundials_sunmatrixdense \
+             -lsundials_sunlinsolband -lsundials_sunmatrixband
+LIBS       = -lm
+
+MODEL_SRC  = $(wildcard model/*.c)
+EXT_SRC    = $(wildcard ext/*.c)
+TOOL_SRC   = $(wildcard tools/hfdm-*.c)
+TOOL_LIB   = $(filter-out tools/hfdm-% tools/gen_%,$(wildcard tools/*.c))
+UNIT_SRC   = $(wildcard tests/unit/test_*.c)
+BENCH_SRC  = $(wildcard tests/bench/bench_*.c)
+
+GEN        = $(B)/gen/vrs_table.c
+MODEL_OBJ  = $(MODEL_SRC:%.c=$(B)/obj/%.o) $(if $(wildcard tools/gen_vrs_table.c),$(B)/obj/gen/vrs_table.o)
+EXT_OBJ    = $(EXT_SRC:%.c=$(B)/obj/%.o)
+TOOL_OBJ   = $(TOOL_LIB:%.c=$(B)/obj/%.o)
+TOOLS      = $(TOOL_SRC:tools/%.c=$(B)/%)
+UNITS      = $(UNIT_SRC:tests/unit/%.c=$(B)/tests/%)
+BENCHES    = $(BENCH_SRC:tests/bench/%.c=$(B)/bench/%)
+
+.PHONY: all test test-plain test-san bench demo deps clean
+all: $(B)/hfdm.so $(TOOLS) $(UNITS)
+
+$(B)/obj/%.o: %.c
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -MMD -MP -c $< -o $@
+
+$(B)/libhfdm_model.a: $(MODEL_OBJ)
+	@rm -f $@
+	ar rcs $@ $^
+
+# The VRS tables are generated from the direct model at build time.
+$(B)/gen_vrs_table: tools/gen_vrs_table.c $(B)/obj/model/vrs.o
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) $^ -o $@ $(LIBS)
+
+$(GEN): $(B)/gen_vrs_table
+	@mkdir -p $(@D)
+	$< > $@.tmp && mv $@.tmp $@
+
+$(B)/obj/gen/vrs_table.o: $(GEN)
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -c $< -o $@
+
+$(B)/hfdm.so: $(EXT_OBJ) $(B)/libhfdm_model.a
+	$(CC) $(ALL_CFLAGS) -shared $(EXT_OBJ) $(B)/libhfdm_model.a -o $@ $(LIBS)
+
+$(B)/hfdm-%: tools/hfdm-%.c $(TOOL_OBJ) $(B)/libhfdm_model.a
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -Itools $< $(TOOL_OBJ) $(B)/libhfdm_model.a -o $@ -lsqlite3 $(SUNDIALS) $(LIBS) -lpthread
+
+$(B)/tests/%: tests/unit/%.c tests/unit/check.h $(B)/libhfdm_model.a
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -Itests/unit $< $(B)/libhfdm_model.a -o $@ $(SUNDIALS) $(LIBS)
+
+$(B)/bench/%: tests/bench/%.c $(B)/libhfdm_model.a
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) $< $(B)/libhfdm_model.a -o $@ -lsqlite3 $(SUNDIALS) $(LIBS)
+
+# Tests run twice: a plain -O2 build, then an ASan+UBSan build in build/san.
+test: deps-check
+	$(MAKE) test-plain
+	$(MAKE) test-san
+
+test-plain: all
+	tests/run $(B)
+
+test-san:
+	$(MAKE) B=build/san OPT=-O1 SAN="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all" all
+	HFDM_SAN=1 tests/run build/san
+
+bench: all $(BENCHES)
+	tests/bench/run $(B)
+
+demo: deps all
+	examples/demo.sh $(B)
+
+deps:
+	.ci/deps
+
+deps-check:
+	@.ci/deps --check
+
+clean:
+	rm -rf build
+
+-include $(shell find $(B)/obj -name '*.d' 2>/dev/null)

@@ -1,0 +1,76 @@
+/*
+** gear.h: landing gear ground contact (skids or wheels).
+**
+** Each contact point is a massless strut along the body z axis (a nonlinear
+** spring-damper that never pulls) ending in a ground-level patch whose
+** friction is a lumped LuGre model with one bristle state per direction:
+** along the contact's heading (body x projected on the ground) and across it.
+** A held patch is the pivot of a rollover; a patch whose force exceeds the
+** friction limit breaks free and slides.
+**
+** Units SI. Frames: earth NED (z down), body at the CG (x forward, y right,
+** z down). The ground is the plane z_earth = ground_z.
+**
+** This header is the contract between the gear and the vehicle model:
+** model/heli.c sums gear_loads() into the rigid-body equations and carries
+** the 2 bristle states per contact in its state vector.
+*/
+#ifndef HFDM_GEAR_H
+#define HFDM_GEAR_H
+
+/* LuGre parameters of one direction (Canudas-de-Wit et al. 1995, point form,
+** forces per unit normal load). */
+typedef struct {
+    double sigma0;   /* bristle stiffness [1/m] */
+    double sigma1;   /* bristle damping [s/m] */
+    double sigma2;   /* viscous friction [s/m] */
+    double mu_c;     /* Coulomb friction coefficient */
+    double mu_s;     /* static friction coefficient */
+    double v_s;      /* Stribeck velocity [m/s] */
+    double alpha;    /* Stribeck exponent */
+} lugre_params;
+
+#define GEAR_NAME_MAX 24
+#define GEAR_MAX_POINTS 8
+
+/* One contact point; the strut law and its parameters are defined in gear.c. */
+typedef struct gear_point gear_point;
+
+/* The body state the gear needs. */
+typedef struct {
+    double pos_e[3];      /* CG position, earth NED [m] */
+    double vel_b[3];      /* CG velocity, body axes [m/s] */
+    double omega_b[3];    /* body rates p, q, r [rad/s] */
+    double dcm_be[3][3];  /* earth to body: v_b[i] = sum_j dcm_be[i][j] v_e[j] */
+    double ground_z;      /* ground plane, earth z [m] (minus the elevation) */
+} gear_body;
+
+/* What each contact is doing, for output and for critical conditions. */
+typedef struct {
+    double normal;        /* ground normal load [N], >= 0 */
+    double slip[2];       /* patch velocity along and across the heading [m/s] */
+    double friction[2];   /* friction force along and across the heading [N] */
+    double compression;   /* strut compression [m], >= 0 */
+    int in_contact;       /* 1 if the point touches the ground */
+} gear_contact_out;
+
+/* struct gear_point is completed by gear.c's author below this line. */
+
+/* Defaults for a contact point called name (a skid end of a light helicopter). */
+void gear_point_init(gear_point *g, const char *name);
+
+/* Sets one parameter by its vehicle-file key (the part after "gear.NAME.").
+** Returns 0, or -1 for an unknown key, -2 for a value out of its range. */
+int gear_set_param(gear_point *g, const char *key, double value);
+
+/* NULL if the point's parameters are consistent, else a message naming what is wrong. */
+const char *gear_check(const gear_point *g);
+
+/* Loads of n contact points at the CG in body axes, and the time derivatives
+** of the 2n bristle states (bristle[2i] along, bristle[2i+1] across the
+** heading of point i). out (n entries) may be NULL. */
+void gear_loads(const gear_point *g, int n, const gear_body *b, const double *bristle,
+                double force_b[3], double moment_b[3], double *dbristle,
+                gear_contact_out *out);
+
+#endif
