@@ -33,7 +33,7 @@ typedef struct {
 #define GEAR_NAME_MAX 24
 #define GEAR_MAX_POINTS 8
 
-/* One contact point; the strut law and its parameters are defined in gear.c. */
+/* One contact point; the strut law and its parameters are defined below. */
 typedef struct gear_point gear_point;
 
 /* The body state the gear needs. */
@@ -55,6 +55,42 @@ typedef struct {
 } gear_contact_out;
 
 /* struct gear_point is completed by gear.c's author below this line. */
+
+/* Strut laws (the value of the key "law"). */
+enum gear_strut_law {
+    GEAR_STRUT_SPRING = 0,   /* linear spring-damper (skid cross-tube) */
+    GEAR_STRUT_OLEO = 1      /* polytropic gas spring, quadratic orifice, tyre in series */
+};
+
+/* Linear spring-damper: F = k s + c ds/dt, never below 0. */
+typedef struct {
+    double k;                /* stiffness [N/m] */
+    double c;                /* damping [N s/m] */
+} gear_spring;
+
+/* Oleo: gas F = p0 A (V0 / (V0 - A s_o))^n on the oleo stroke s_o, orifice
+** c |ds_o/dt| ds_o/dt (c_comp compressing, c_rebound extending), in series
+** with a tyre of stiffness tyre_k that takes the first p0 A of load. */
+typedef struct {
+    double p0;               /* gas pressure at full extension [Pa] */
+    double area;             /* piston area [m^2] */
+    double v0;               /* gas volume at full extension [m^3] */
+    double n;                /* polytropic exponent (1.1 .. 1.4) */
+    double c_comp;           /* orifice coefficient in compression [N s^2/m^2] */
+    double c_rebound;        /* orifice coefficient in rebound [N s^2/m^2] */
+    double tyre_k;           /* tyre stiffness [N/m] */
+} gear_oleo;
+
+struct gear_point {
+    char name[GEAR_NAME_MAX];
+    double pos_b[3];         /* contact point at full strut extension, body axes from the CG [m] */
+    int law;                 /* enum gear_strut_law */
+    gear_spring spring;
+    gear_oleo oleo;
+    lugre_params along;      /* friction along the heading (body x on the ground) */
+    lugre_params across;     /* friction across the heading */
+    double relax_time;       /* airborne bristle relaxation time constant [s] */
+};
 
 /* Defaults for a contact point called name (a skid end of a light helicopter). */
 void gear_point_init(gear_point *g, const char *name);
