@@ -1,0 +1,44 @@
+/*
+** lugre.h: the lumped LuGre friction law of one direction (point form).
+**
+** Canudas-de-Wit, Olsson, Astrom, Lischinsky 1995, forces per unit normal
+** load N:
+**   dz/dt = vr - sigma0 |vr| z / g(vr)
+**   F / N = -(sigma0 z + sigma1 dz/dt + sigma2 vr)
+**   g(vr) = mu_c + (mu_s - mu_c) exp(-|vr / v_s|^alpha)
+** vr is the velocity of the patch over the ground, z the bristle deflection.
+** At vr = 0 the bristle holds (dz/dt = 0) whatever its load; while sliding
+** the bristle is stiff, time constant g / (sigma0 |vr|): integrate with BDF.
+*/
+#ifndef HFDM_LUGRE_H
+#define HFDM_LUGRE_H
+
+#include "gear.h"
+
+/* The Stribeck curve g(vr) (> 0 for valid parameters). */
+double lugre_stribeck(const lugre_params *p, double vr);
+
+/* dz/dt of the bristle deflection z at patch velocity vr. */
+double lugre_bristle_rate(const lugre_params *p, double vr, double z);
+
+/* Friction per unit normal load, given the bristle state and its rate. */
+double lugre_friction(const lugre_params *p, double vr, double z, double dz);
+
+/* Sets one parameter by its key ("sigma0", "sigma1", "sigma2", "mu_c",
+** "mu_s", "v_s", "alpha"): 0, -1 for an unknown key, -2 out of range. */
+int lugre_set(lugre_params *p, const char *key, double value);
+
+/* 0 if consistent, else the 1-based number of the first bad field, which
+** indexes LUGRE_PROBLEMS (a message list for a key prefix such as "along"). */
+int lugre_check(const lugre_params *p);
+
+#define LUGRE_PROBLEMS(prefix) {                 \
+    prefix ".sigma0 must be > 0",                \
+    prefix ".sigma1 must be >= 0",               \
+    prefix ".sigma2 must be >= 0",               \
+    prefix ".mu_c must be > 0",                  \
+    prefix ".mu_s must be >= mu_c",              \
+    prefix ".v_s must be > 0",                   \
+    prefix ".alpha must be > 0" }
+
+#endif
