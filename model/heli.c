@@ -1,0 +1,128 @@
+/*
+** heli.c: the assembled flight dynamics model (see heli.h).
+*/
+#include "heli.h"
+#include "atmosphere.h"
+#include "empennage.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+int heli_init(heli *h, const struct vehicle *v, char *err, size_t errlen)
+{
+    memset(h, 0, sizeof *h);
+    h->veh = v;
+    if (rigid_body_init(&h->body, v->mass, v->ixx, v->iyy, v->izz, v->ixz) != 0) {
+        snprintf(err, errlen, "%s: mass or inertia not positive definite", v->path);
+        return -1;
+    }
+    h->env.g = ISA_G0;
+    h->controls[CTRL_COLL] = 50;
+    h->rotor_speed = 1.0;
+    h->n = HELI_FLAP + 2 * v->main.nblades + 2 * v->ngear;
+    h->i_gear = HELI_FLAP + 2 * v->main.nblades;
+    return 0;
+}
+
+void heli_controls_at(const heli *h, double t, double c[CTRL_N])
+{
+    if (h->schedule) schedule_eval(h->schedule, t, c);
+    else memcpy(c, h->controls, sizeof h->controls);
+}
+
+static void mat_vec(double m[3][3], const double v[3], double o[3])
+{
+    for (int i = 0; i < 3; i++) o[i] = m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2];
+}
+
+void heli_rhs(const heli *h, double t, const double *y, double *dy, heli_out *out)
+{
+    const struct vehicle *v = h->veh;
+    heli_out local;
+    heli_out *o = out ? out : &local;
+    double dcm[3][3];
+    euler_dcm(y[RB_PHI], y[RB_THETA], y[RB_PSI], dcm);
+
+    isa_state air;
+    isa_at(-y[RB_Z], h->env.temp_offset, &air);
+    o->rho = air.density;
+    double wind_b[3], g_e[3] = { 0, 0, h->env.g }, g_b[3];
+    mat_vec(dcm, h->env.wind_e, wind_b);
+    mat_vec(dcm, g_e, g_b);
+    for (int i = 0; i < 3; i++) o->vel_air_b[i] = y[RB_U + i] - wind_b[i];
+
+    heli_controls_at(h, t, o->controls);
+    o->theta0 = vehicle_control_pitch(v, CTRL_COLL, o->controls[CTRL_COLL]);
+    o->theta1s = -vehicle_control_pitch(v, CTRL_LON, o->controls[CTRL_LON]);
+    o->theta1c = -vehicle_control_pitch(v, CTRL_LAT, o->controls[CTRL_LAT]);
+    o->theta_tail = vehicle_control_pitch(v, CTRL_PED, o->controls[CTRL_PED]);
+
+    /* Main and tail rotor. */
+    double om = h->rotor_speed * v->main.omega, az = h->azimuth0 + om * t;
+    rotor_inputs in;
+    memcpy(in.vel_b, o->vel_air_b, sizeof in.vel_b);
+    memcpy(in.omega_b, y + RB_P, sizeof in.omega_b);
+    memcpy(in.g_b, g_b, sizeof in.g_b);
+    in.rho = air.density;
+    in.nu = y[HELI_NU_MAIN];
+    in.azimuth = az;
+    in.omega = om;
+    in.theta0 = o->theta0;
+    in.theta1c = o->theta1c;
+    in.theta1s = o->theta1s;
+    rotor_eval(&v->main, &in, y + HELI_FLAP, dy + HELI_FLAP, &o->main);
+
+    in.nu = y[HELI_NU_TAIL];
+    in.omega = om * v->tail_gear_ratio;
+    in.azimuth = fmod(az * v->tail_gear_ratio, 2 * M_PI);
+    in.theta0 = o->theta_tail;
+    in.theta1c = in.theta1s = 0;
+    rotor_eval(&v->tail, &in, NULL, NULL, &o->tail);
+
+    inflow_eval(&v->inflow_main, o->main.thrust, air.density, v->main.radius, om,
+                o->main.vel_h, &o->inflow_main);
+    inflow_eval(&v->inflow_tail, o->tail.thrust, air.density, v->tail.radius,
+                in.omega, o->tail.vel_h, &o->inflow_tail);
+    dy[HELI_NU_MAIN] = (o->inflow_main.nu_ss - y[HELI_NU_MAIN]) / o->inflow_main.tau;
+    dy[HELI_NU_TAIL] = (o->inflow_tail.nu_ss - y[HELI_NU_TAIL]) / o->inflow_tail.tau;
+
+    /* Empennage and fuselage. */
+    for (int i = 0; i < 3; i++) o->aero_force_b[i] = o->aero_moment_b[i] = 0;
+    surface_loads(&v->htail, air.density, o->vel_air_b, y + RB_P, o->aero_force_b, o->aero_moment_b);
+    surface_loads(&v->fin, air.density, o->vel_air_b, y + RB_P, o->aero_force_b, o->aero_moment_b);
+    fuselage_loads(&v->fuselage, air.density, o->vel_air_b, o->aero_force_b);
+
+    /* Landing gear. */
+    for (int i = 0; i < 3; i++) o->gear_force_b[i] = o->gear_moment_b[i] = 0;
+    if (v->ngear > 0) {
+        gear_body gb;
+        memcpy(gb.pos_e, y + RB_X, sizeof gb.pos_e);
+        memcpy(gb.vel_b, y + RB_U, sizeof gb.vel_b);
+        memcpy(gb.omega_b, y + RB_P, sizeof gb.omega_b);
+        memcpy(gb.dcm_be, dcm, sizeof gb.dcm_be);
+        gb.ground_z = -h->env.ground_elevation;
+        gear_loads(v->gear, v->ngear, &gb, y + h->i_gear, o->gear_force_b, o->gear_moment_b,
+                   dy + h->i_gear, o->contact);
+    }
+
+    for (int i = 0; i < 3; i++) {
+        o->force_b[i] = o->main.force_b[i] + o->tail.force_b[i] + o->aero_force_b[i] + o->gear_force_b[i];
+        o->moment_b[i] = o->main.moment_b[i] + o->tail.moment_b[i] + o->aero_moment_b[i] + o->gear_moment_b[i];
+    }
+    o->load_factor = -o->force_b[2] / (v->mass * h->env.g);
+    rigid_body_derivs(&h->body, y, dcm, o->force_b, o->moment_b, h->env.g, dy);
+}
+
+void heli_state_rest(const heli *h, const double pos_e[3], double phi, double theta,
+                     double psi, double *y)
+{
+    const struct vehicle *v = h->veh;
+    for (int i = 0; i < h->n; i++) y[i] = 0;
+    memcpy(y + RB_X, pos_e, 3 * sizeof pos_e[0]);
+    y[RB_PHI] = phi; y[RB_THETA] = theta; y[RB_PSI] = psi;
+    double area = M_PI * v->main.radius * v->main.radius;
+    isa_state air;
+    isa_at(-pos_e[2], h->env.temp_offset, &air);
+    y[HELI_NU_MAIN] = sqrt(v->mass * h->env.g / (2 * air.density * area));
+}

@@ -1,0 +1,97 @@
+/*
+** rotor.h: a rotor of individual rigid blades by blade element theory.
+**
+** Each blade is a rigid beam from the hub centre; a flapping rotor gives
+** each blade a flap degree of freedom against a centre spring (the
+** hingeless Bo105's equivalent: stiffness K_beta, flap frequency
+** lambda_beta^2 = 1 + K_beta / (I_beta Omega^2)). A rotor without flapping
+** (the tail rotor) has its blades fixed at beta = 0.
+**
+** Hub axes (non-rotating, fixed to the fuselage): z_h along the shaft
+** pointing away from the thrust, x_h the body x axis made normal to it,
+** y_h = z_h x x_h. The rotor turns about -z_h (anticlockwise seen from the
+** thrust side); azimuth psi = 0 with the blade along -x_h (over the tail
+** for the main rotor), blade k at psi_0 + 2 pi k / N.
+**
+** Section pitch: theta0 + twist (r/R - ref_radius) + theta1c cos psi +
+** theta1s sin psi; angle of attack alpha = pitch - atan2(U_P, U_T) from the
+** perpendicular and tangential velocities, so reverse flow and a stopped
+** rotor go through the 360-degree table. Sectional velocities include the
+** hub's velocity relative to the air, the fuselage rates, rotation, flapping
+** velocity and the uniform induced velocity nu along z_h.
+**
+** The hub loads are the blades' aerodynamic loads plus their inertial
+** reactions to the motion relative to the fuselage (centrifugal, flap
+** acceleration, Coriolis), so that a rigid-body fuselage of the total mass
+** and inertia plus these loads conserves the system's momentum.
+**
+** Simplification (the paper's): in the flap equation the fuselage's angular
+** and linear accelerations are left out (its rates are kept: gyroscopic and
+** centripetal terms); this removes the algebraic loop between flap and body
+** accelerations. Also: no lag or elastic modes, no radial-flow (yawed) effects
+** on the sections, no compressibility, no tip loss, uniform inflow.
+*/
+#ifndef HFDM_ROTOR_H
+#define HFDM_ROTOR_H
+
+#include "airfoil.h"
+
+#define ROTOR_MAX_BLADES 8
+#define ROTOR_MAX_STATIONS 32
+
+typedef struct {
+    int nblades;
+    int nstations;           /* blade elements per blade */
+    double radius;           /* [m] */
+    double chord;            /* [m] */
+    double root_cutout;      /* start of the aerodynamic span, r/R */
+    double twist;            /* linear twist, pitch change from root to tip r/R 0..1 [rad] */
+    double ref_radius;       /* r/R at which theta0 is the collective pitch */
+    double omega;            /* nominal rotor speed [rad/s] */
+    int flapping;            /* 1: one flap DOF per blade */
+    double flap_inertia;     /* I_beta about the hub centre [kg m^2] */
+    double first_moment;     /* S_beta about the hub centre [kg m] */
+    double flap_spring;      /* K_beta [N m/rad] */
+    double hub_b[3];         /* hub centre from the CG, body axes [m] */
+    double dcm_hb[3][3];     /* body to hub axes */
+    const airfoil_table *airfoil;
+    /* Set by rotor_prepare(): */
+    double station_r[ROTOR_MAX_STATIONS];    /* element mid-radius [m] */
+    double station_dr[ROTOR_MAX_STATIONS];   /* element length [m] */
+    double station_tw[ROTOR_MAX_STATIONS];   /* twist pitch at the element [rad] */
+} rotor_params;
+
+typedef struct {
+    double vel_b[3];         /* CG velocity relative to the air, body axes [m/s] */
+    double omega_b[3];       /* body rates [rad/s] */
+    double g_b[3];           /* gravity, body axes [m/s^2] */
+    double rho;              /* air density [kg/m^3] */
+    double nu;               /* uniform induced velocity along z_h [m/s] */
+    double azimuth;          /* psi of blade 0 [rad] */
+    double omega;            /* rotor speed [rad/s] */
+    double theta0, theta1c, theta1s;   /* pitch at ref_radius and cyclic [rad] */
+} rotor_inputs;
+
+typedef struct {
+    double force_b[3];       /* on the fuselage, body axes [N] */
+    double moment_b[3];      /* about the CG, body axes [N m] */
+    double thrust;           /* aerodynamic force along -z_h [N] */
+    double torque;           /* aerodynamic torque against the rotation [N m] */
+    double power;            /* torque times rotor speed [W] */
+    double vel_h[3];         /* hub velocity relative to the air, hub axes [m/s] */
+    double beta0, beta1c, beta1s;   /* multiblade flap coordinates [rad] */
+} rotor_loads;
+
+/* Orients the hub axes: thrust_dir_b is the thrust direction (-z_h) in body
+** axes; x_h is body x made normal to it. */
+void rotor_orient(rotor_params *rp, const double thrust_dir_b[3]);
+
+/* Checks the parameters and fills the station tables; NULL or a message. */
+const char *rotor_prepare(rotor_params *rp);
+
+/* Loads and, for a flapping rotor, the derivatives of the flap states
+** (flap[2k] = beta_k, flap[2k+1] = dbeta_k/dt; dflap likewise). */
+void rotor_eval(const rotor_params *rp, const rotor_inputs *in, const double *flap,
+                double *dflap, rotor_loads *out);
+
+#endif

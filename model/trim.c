@@ -1,0 +1,312 @@
+/*
+** trim.c: trim by KINSOL on revolution-averaged residuals (see trim.h).
+*/
+#include "trim.h"
+#include "atmosphere.h"
+
+#include <kinsol/kinsol.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Unknowns and residuals by name. */
+enum { V_COLL, V_LON, V_LAT, V_PED, V_Z, V_THETA, V_PHI, V_NUM, V_NUT, V_BR };
+enum { R_ACC = 0, R_NUM = 6, R_NUT = 7, R_BR = 8 };
+#define TRIM_MAX (V_BR + GEAR_MAX_POINTS)
+
+typedef struct {
+    heli *h;
+    const trim_setup *s;
+    int nvar, var[TRIM_MAX];
+    int nres, res[TRIM_MAX];
+    double base[HELI_MAX_STATES];
+    double flap_start[2 * ROTOR_MAX_BLADES];
+    double y_end[HELI_MAX_STATES];
+    trim_result avg;
+    long evaluations;
+} trim_ctx;
+
+/* Typical sizes of the unknowns and residuals (KINSOL's scaling). */
+static double var_scale(int v)
+{
+    switch (v) {
+    case V_COLL: case V_LON: case V_LAT: case V_PED: return 10.0;
+    case V_Z: return 0.05;
+    case V_THETA: case V_PHI: return 0.05;
+    case V_NUM: case V_NUT: return 5.0;
+    default: return 0.003;   /* bristles [m] */
+    }
+}
+
+static double res_scale(int r)
+{
+    if (r < 3) return 1.0;          /* m/s^2 */
+    if (r < 6) return 0.2;          /* rad/s^2 */
+    if (r < R_BR) return 1.0;       /* inflow m/s */
+    return 0.1;                     /* bristle rate m/s */
+}
+
+/* The full state for the unknowns u (and the controls into h). */
+static void build_state(trim_ctx *c, const double *u, double *y)
+{
+    heli *h = c->h;
+    memcpy(y, c->base, h->n * sizeof y[0]);
+    for (int i = 0; i < c->nvar; i++) {
+        int v = c->var[i];
+        switch (v) {
+        case V_COLL: case V_LON: case V_LAT: case V_PED: h->controls[v] = u[i]; break;
+        case V_Z: y[RB_Z] = u[i]; break;
+        case V_THETA: y[RB_THETA] = u[i]; break;
+        case V_PHI: y[RB_PHI] = u[i]; break;
+        case V_NUM: y[HELI_NU_MAIN] = u[i]; break;
+        case V_NUT: y[HELI_NU_TAIL] = u[i]; break;
+        default: y[h->i_gear + 2 * (v - V_BR)] = u[i]; break;
+        }
+    }
+    /* Body velocity of the ground track (taxi) at the trial attitude. */
+    double dcm[3][3], sp = c->s->kind == TRIM_GROUND ? c->s->taxi_speed : 0;
+    double ve[3] = { sp * cos(c->s->heading), sp * sin(c->s->heading), 0 };
+    euler_dcm(y[RB_PHI], y[RB_THETA], y[RB_PSI], dcm);
+    for (int i = 0; i < 3; i++)
+        y[RB_U + i] = dcm[i][0] * ve[0] + dcm[i][1] * ve[1] + dcm[i][2] * ve[2];
+}
+
+/* March the flap states with the rest frozen; average the residuals over
+** the last revolution. */
+static void periodic_average(trim_ctx *c, double *y, double *avg_res)
+{
+    heli *h = c->h;
+    const struct vehicle *v = h->veh;
+    int nf = 2 * v->main.nblades, spr = c->s->steps_per_rev > 0 ? c->s->steps_per_rev : 36;
+    int revs = c->s->settle_revs > 0 ? c->s->settle_revs : 5;
+    double om = h->rotor_speed * v->main.omega, dt = 2 * M_PI / (om * spr);
+    double dy[HELI_MAX_STATES], yt[HELI_MAX_STATES], k[4][2 * ROTOR_MAX_BLADES];
+    double sum[HELI_MAX_STATES] = { 0 }, thrust = 0, power = 0, tthrust = 0, tpower = 0;
+    double b0 = 0, b1c = 0, b1s = 0, normal = 0, vh = 0, nu_gap[2] = { 0, 0 };
+    heli_out o;
+    memcpy(y + HELI_FLAP, c->flap_start, nf * sizeof y[0]);
+    h->azimuth0 = 0;
+    for (int step = 0; step < (revs + 1) * spr; step++) {
+        double t = step * dt;
+        int averaging = step >= revs * spr;
+        heli_rhs(h, t, y, dy, averaging ? &o : NULL);
+        if (averaging) {
+            for (int i = 0; i < h->n; i++) sum[i] += dy[i];
+            thrust += o.main.thrust; power += o.main.power;
+            tthrust += o.tail.thrust; tpower += o.tail.power;
+            b0 += o.main.beta0; b1c += o.main.beta1c; b1s += o.main.beta1s;
+            vh += o.inflow_main.vh;
+            nu_gap[0] += o.inflow_main.nu_ss - y[HELI_NU_MAIN];
+            nu_gap[1] += o.inflow_tail.nu_ss - y[HELI_NU_TAIL];
+            for (int g = 0; g < v->ngear; g++) normal += o.contact[g].normal;
+        }
+        /* RK4 on the flap states only. */
+        memcpy(k[0], dy + HELI_FLAP, nf * sizeof dy[0]);
+        memcpy(yt, y, h->n * sizeof y[0]);
+        static const double frac[3] = { 0.5, 0.5, 1.0 };
+        for (int s = 0; s < 3; s++) {
+            for (int i = 0; i < nf; i++) yt[HELI_FLAP + i] = y[HELI_FLAP + i] + frac[s] * dt * k[s][i];
+            heli_rhs(h, t + frac[s] * dt, yt, dy, NULL);
+            memcpy(k[s + 1], dy + HELI_FLAP, nf * sizeof dy[0]);
+        }
+        for (int i = 0; i < nf; i++)
+            y[HELI_FLAP + i] += dt / 6 * (k[0][i] + 2 * k[1][i] + 2 * k[2][i] + k[3][i]);
+    }
+    for (int i = 0; i < h->n; i++) sum[i] /= spr;
+    for (int i = 0; i < c->nres; i++) {
+        int r = c->res[i];
+        double val;
+        if (r < 3) val = sum[RB_U + r];
+        else if (r < 6) val = sum[RB_P + r - 3];
+        else if (r == R_NUM) val = nu_gap[0] / spr;
+        else if (r == R_NUT) val = nu_gap[1] / spr;
+        else val = sum[h->i_gear + 2 * (r - R_BR)];
+        avg_res[i] = val / res_scale(r);
+    }
+    c->avg.thrust = thrust / spr; c->avg.power = power / spr;
+    c->avg.tail_thrust = tthrust / spr; c->avg.tail_power = tpower / spr;
+    c->avg.beta0 = b0 / spr; c->avg.beta1c = b1c / spr; c->avg.beta1s = b1s / spr;
+    c->avg.gear_normal = normal / spr;
+    c->avg.vh = vh / spr;
+    c->evaluations++;
+}
+
+static int residual_fn(N_Vector uv, N_Vector fv, void *data)
+{
+    trim_ctx *c = data;
+    double *u = N_VGetArrayPointer(uv), *f = N_VGetArrayPointer(fv), y[HELI_MAX_STATES];
+    double us[TRIM_MAX];
+    for (int i = 0; i < c->nvar; i++) us[i] = u[i] * var_scale(c->var[i]);
+    build_state(c, us, y);
+    periodic_average(c, y, f);
+    memcpy(c->y_end, y, sizeof y);
+    for (int i = 0; i < c->nres; i++)
+        if (!isfinite(f[i])) return 1;   /* recoverable: KINSOL backtracks */
+    return 0;
+}
+
+static void silent_handler(int code, const char *module, const char *function, char *msg,
+                           void *data)
+{
+    (void)code; (void)module; (void)function; (void)msg; (void)data;
+}
+
+/* Unknowns, residuals and the starting guess for the condition. */
+static int setup(trim_ctx *c, double *guess, char *err, size_t errlen)
+{
+    heli *h = c->h;
+    const struct vehicle *v = h->veh;
+    const trim_setup *s = c->s;
+    double pos[3] = { 0, 0, 0 }, rho;
+    isa_state air;
+    c->nvar = c->nres = 0;
+    if (s->kind == TRIM_HOVER) {
+        pos[2] = -(h->env.ground_elevation + s->height);
+    } else if (s->kind == TRIM_GROUND) {
+        if (v->ngear == 0) { snprintf(err, errlen, "trim: %s has no landing gear", v->name); return -1; }
+        double zmax = -1e9;
+        for (int i = 0; i < v->ngear; i++) if (v->gear[i].pos_b[2] > zmax) zmax = v->gear[i].pos_b[2];
+        pos[2] = -h->env.ground_elevation - zmax + 0.03;
+    } else {
+        snprintf(err, errlen, "trim: unknown condition %d", s->kind);
+        return -1;
+    }
+    heli_state_rest(h, pos, 0, 0, s->heading, c->base);
+    isa_at(-pos[2], h->env.temp_offset, &air);
+    rho = air.density;
+
+    /* Blade element estimate of the hover collective (uniform inflow). */
+    double area = M_PI * v->main.radius * v->main.radius, tip = v->main.omega * v->main.radius;
+    double ct = v->mass * h->env.g / (rho * area * tip * tip);
+    double sigma = v->main.nblades * v->main.chord / (M_PI * v->main.radius);
+    double th75 = 6 * ct / (sigma * v->main_table.lift_slope) + 1.5 * sqrt(ct / 2);
+    double th_ref = th75 + v->main.twist * (v->main.ref_radius - 0.75);
+
+    int k = 0;
+    if (s->kind == TRIM_HOVER) {
+        c->var[k] = V_COLL; guess[k++] = vehicle_control_percent(v, CTRL_COLL, th_ref);
+    } else {
+        h->controls[CTRL_COLL] = s->collective;
+    }
+    c->var[k] = V_LON; guess[k++] = 0;
+    c->var[k] = V_LAT; guess[k++] = 0;
+    c->var[k] = V_PED; guess[k++] = 0;
+    if (s->kind == TRIM_GROUND) { c->var[k] = V_Z; guess[k++] = pos[2]; }
+    c->var[k] = V_THETA; guess[k++] = 0;
+    c->var[k] = V_PHI; guess[k++] = 0;
+    c->var[k] = V_NUM; guess[k++] = c->base[HELI_NU_MAIN];
+    c->var[k] = V_NUT; guess[k++] = 0.5 * c->base[HELI_NU_MAIN];
+    int taxi = s->kind == TRIM_GROUND && s->taxi_speed != 0;
+    if (taxi)
+        for (int g = 0; g < v->ngear; g++) {
+            const lugre_params *p = &v->gear[g].along;
+            c->var[k] = V_BR + g;
+            guess[k++] = (s->taxi_speed > 0 ? 1 : -1) * p->mu_c / p->sigma0;
+        }
+    c->nvar = k;
+    for (int r = 0; r < 6; r++) c->res[c->nres++] = R_ACC + r;
+    c->res[c->nres++] = R_NUM;
+    c->res[c->nres++] = R_NUT;
+    if (taxi) for (int g = 0; g < v->ngear; g++) c->res[c->nres++] = R_BR + g;
+    if (c->nres != c->nvar) { snprintf(err, errlen, "trim: internal: %d unknowns, %d residuals", c->nvar, c->nres); return -1; }
+    return 0;
+}
+
+int heli_trim(heli *h, const trim_setup *s, trim_result *r, char *err, size_t errlen)
+{
+    trim_ctx c;
+    memset(&c, 0, sizeof c);
+    memset(r, 0, sizeof *r);
+    c.h = h;
+    c.s = s;
+    h->schedule = NULL;
+    if (!(h->rotor_speed > 0.1)) { snprintf(err, errlen, "trim: needs the rotor turning (rotor speed > 10 %%)"); return -1; }
+    double guess[TRIM_MAX];
+    if (setup(&c, guess, err, errlen)) return -1;
+
+    /* Settle the blades once at the starting guess: every residual then
+    ** starts from that flap state. */
+    double y[HELI_MAX_STATES];
+    for (int i = 0; i < c.nvar; i++) guess[i] /= var_scale(c.var[i]);
+    {
+        double us[TRIM_MAX];
+        for (int i = 0; i < c.nvar; i++) us[i] = guess[i] * var_scale(c.var[i]);
+        build_state(&c, us, y);
+        double beta_static = 0.0;
+        for (int b = 0; b < h->veh->main.nblades; b++) { c.flap_start[2 * b] = beta_static; c.flap_start[2 * b + 1] = 0; }
+        double tmp[TRIM_MAX];
+        trim_setup longer = *s;
+        longer.settle_revs = 10;
+        c.s = &longer;
+        periodic_average(&c, y, tmp);
+        c.s = s;
+        memcpy(c.flap_start, y + HELI_FLAP, 2 * h->veh->main.nblades * sizeof y[0]);
+    }
+
+    SUNContext ctx = NULL;
+    void *kin = NULL;
+    N_Vector u = NULL, us = NULL, fs = NULL;
+    SUNMatrix J = NULL;
+    SUNLinearSolver LS = NULL;
+    int rc = -1, n = c.nvar;
+    if (SUNContext_Create(NULL, &ctx)) { snprintf(err, errlen, "trim: SUNContext_Create failed"); return -1; }
+    u = N_VNew_Serial(n, ctx); us = N_VNew_Serial(n, ctx); fs = N_VNew_Serial(n, ctx);
+    J = SUNDenseMatrix(n, n, ctx);
+    kin = KINCreate(ctx);
+    if (!u || !us || !fs || !J || !kin) { snprintf(err, errlen, "trim: out of memory"); goto done; }
+    LS = SUNLinSol_Dense(u, J, ctx);
+    memcpy(N_VGetArrayPointer(u), guess, n * sizeof guess[0]);
+    N_VConst(1.0, us);
+    N_VConst(1.0, fs);
+    if (KINInit(kin, residual_fn, u) || KINSetUserData(kin, &c) || KINSetLinearSolver(kin, LS, J)
+        || KINSetFuncNormTol(kin, 1e-7) || KINSetScaledStepTol(kin, 1e-12)
+        || KINSetMaxSetupCalls(kin, 1) || KINSetNumMaxIters(kin, 60)
+        || KINSetErrHandlerFn(kin, silent_handler, NULL)) {
+        snprintf(err, errlen, "trim: KINSOL setup failed");
+        goto done;
+    }
+    int flag = KINSol(kin, u, KIN_LINESEARCH, us, fs);
+    long iters = 0;
+    double fnorm = 0;
+    KINGetNumNonlinSolvIters(kin, &iters);
+    KINGetFuncNorm(kin, &fnorm);
+    /* Re-evaluate at the answer: the final state and averages. */
+    double f[TRIM_MAX];
+    N_Vector fv = N_VMake_Serial(n, f, ctx);
+    residual_fn(u, fv, &c);
+    N_VDestroy(fv);
+    double worst = 0;
+    for (int i = 0; i < n; i++) if (fabs(f[i]) > worst || !isfinite(f[i])) worst = isfinite(f[i]) ? fabs(f[i]) : INFINITY;
+    if (flag < 0 || !(worst < 1e-4)) {
+        char *name = flag < 0 ? KINGetReturnFlagName(flag) : NULL;
+        snprintf(err, errlen, "trim: no trim found (%s, residual %.3g after %ld iterations)",
+                 name ? name : "stopped short of a solution", worst, iters);
+        free(name);
+        goto done;
+    }
+    *r = c.avg;
+    memcpy(r->y, c.y_end, h->n * sizeof r->y[0]);
+    memcpy(r->controls, h->controls, sizeof r->controls);
+    r->residual = worst;
+    r->iterations = iters;
+    r->evaluations = c.evaluations;
+    r->theta75 = vehicle_control_pitch(h->veh, CTRL_COLL, h->controls[CTRL_COLL])
+               + h->veh->main.twist * (0.75 - h->veh->main.ref_radius);
+    h->azimuth0 = 0;
+    rc = 0;
+done:
+    if (kin) KINFree(&kin);
+    if (LS) SUNLinSolFree(LS);
+    if (J) SUNMatDestroy(J);
+    if (u) N_VDestroy(u);
+    if (us) N_VDestroy(us);
+    if (fs) N_VDestroy(fs);
+    SUNContext_Free(&ctx);
+    return rc;
+}

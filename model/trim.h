@@ -1,0 +1,65 @@
+/*
+** trim.h: trimmed starting states by KINSOL.
+**
+** The rotor of individual blades is never steady, so the trim residual is
+** the revolution average of the body accelerations (and inflow and bristle
+** rates) over one rotor revolution of a periodic blade solution: for each
+** trial, the blade flap states are time-marched (fixed-step RK4, the
+** fuselage frozen at the trial state) for `settle_revs` revolutions from the
+** same starting flap state, then averaged over one more. Fixed steps and a
+** fixed start keep the residual a smooth function of the unknowns, as
+** KINSOL's difference-quotient Jacobian needs.
+**
+** Conditions:
+**   TRIM_HOVER   free flight at rest relative to the air (out of ground
+**                effect: there is no ground effect in the model). Unknowns:
+**                the four controls, pitch and roll attitude, main and tail
+**                inflow. Residuals: the six body accelerations, two inflows.
+**   TRIM_GROUND  on the gear at a given collective, at rest or taxiing
+**                straight ahead at taxi_speed (skids sliding). Unknowns:
+**                cyclic and pedal, CG height, pitch and roll, both inflows,
+**                and (taxiing) the along-heading bristle of each contact.
+**                The pedal and cyclic are those for which the ground carries
+**                no side force and no yaw moment (a coordinated taxi), so the
+**                trim is unique.
+** The heading and the position north/east are given, not solved.
+*/
+#ifndef HFDM_TRIM_H
+#define HFDM_TRIM_H
+
+#include <stddef.h>
+
+#include "heli.h"
+
+enum trim_kind { TRIM_HOVER = 0, TRIM_GROUND = 1 };
+
+typedef struct {
+    int kind;                  /* enum trim_kind */
+    double height;             /* hover: CG height above the ground [m] */
+    double taxi_speed;         /* ground: speed over the ground along the heading [m/s] */
+    double collective;         /* ground: collective [%] */
+    double heading;            /* [rad] */
+    int settle_revs;           /* revolutions before averaging (default 5 if 0) */
+    int steps_per_rev;         /* RK4 steps a revolution (default 36 if 0) */
+} trim_setup;
+
+typedef struct {
+    double y[HELI_MAX_STATES]; /* the trimmed state at t = 0 (with h->azimuth0 = 0) */
+    double controls[CTRL_N];   /* [%] */
+    double residual;           /* largest scaled residual left */
+    long iterations;           /* Newton iterations */
+    long evaluations;          /* residual evaluations */
+    /* Revolution averages at the trim. */
+    double thrust, power, tail_thrust, tail_power;
+    double beta0, beta1c, beta1s;   /* main rotor flap, multiblade [rad] */
+    double theta75;            /* main rotor blade pitch at 0.75 R [rad] */
+    double gear_normal;        /* sum of the contacts' normal loads [N] */
+    double vh;                 /* main rotor hover induced velocity [m/s] */
+} trim_result;
+
+/* Trims h (its environment and rotor speed as set); on success sets
+** h->controls, h->schedule = NULL and h->azimuth0 = 0 and returns 0; else
+** -1 with a message in err. */
+int heli_trim(heli *h, const trim_setup *s, trim_result *r, char *err, size_t errlen);
+
+#endif

@@ -1,0 +1,64 @@
+/*
+** vehicle.h: a helicopter's data, read from a documented text file.
+**
+** Format (lut/vehicles/bo105.txt is the reference): one "key = value" per
+** line, '#' starts a comment, blank lines are ignored. Values are numbers
+** (SI units; angles in degrees where the key ends in _deg) or, for name and
+** *.airfoil, text (an airfoil path is relative to the vehicle file). Keys
+** "gear.<point>.<key>" define landing-gear contact points (model/gear.c
+** lists their keys); points are numbered in the order they first appear.
+** Every key is checked on load; errors name the file, the line and the key.
+**
+** Controls are in percent of travel: collective 0..100, longitudinal and
+** lateral cyclic and pedal -100..+100 around centre (forward stick, right
+** stick, right pedal positive). control.<c>.lo and .hi are the blade pitch
+** [deg] at the two ends of the travel (collective at 0 and 100 %, the others
+** at -100 and +100 %), linear in between; travel beyond the ends is allowed.
+*/
+#ifndef HFDM_VEHICLE_H
+#define HFDM_VEHICLE_H
+
+#include <stddef.h>
+
+#include "airfoil.h"
+#include "empennage.h"
+#include "gear.h"
+#include "inflow.h"
+#include "rotor.h"
+
+enum { CTRL_COLL, CTRL_LON, CTRL_LAT, CTRL_PED, CTRL_N };
+
+typedef struct {
+    double lo, hi;         /* pitch at the low and high end of the travel [rad] */
+} control_map;
+
+struct vehicle {
+    char name[64];
+    char path[512];            /* the file it came from */
+    double mass;               /* [kg] */
+    double ixx, iyy, izz, ixz; /* [kg m^2] */
+    rotor_params main, tail;
+    double shaft_tilt;         /* main shaft forward tilt [rad] */
+    double tail_cant;          /* tail rotor shaft tilt up from body y [rad] */
+    double tail_gear_ratio;    /* tail rotor speed / main rotor speed */
+    inflow_params inflow_main, inflow_tail;
+    surface_params htail, fin;
+    fuselage_params fuselage;
+    control_map control[CTRL_N];
+    int ngear;
+    gear_point gear[GEAR_MAX_POINTS];
+    char main_airfoil[256], tail_airfoil[256];
+    airfoil_table main_table, tail_table;
+};
+
+/* Loads path into v (which must stay where it is: the rotors point into it).
+** 0, or -1 with a message "FILE:LINE: KEY: what" in err. */
+int vehicle_load(struct vehicle *v, const char *path, char *err, size_t errlen);
+
+/* Blade pitch [rad] of control c at pct percent of travel. */
+double vehicle_control_pitch(const struct vehicle *v, int c, double pct);
+
+/* The inverse: percent of travel for a pitch [rad]. */
+double vehicle_control_percent(const struct vehicle *v, int c, double pitch);
+
+#endif
