@@ -234,6 +234,10 @@ static int finish(struct vehicle *v, const load_ctx *c)
     const char *why;
     double ixz_limit = sqrt(v->ixx * v->izz);
     if (!(fabs(v->ixz) < ixz_limit)) return fail(c, 0, "inertia.ixz", "inertia tensor not positive definite");
+    static const char *const control_names[CTRL_N] = {
+        "control.collective", "control.lon", "control.lat", "control.pedal" };
+    for (int i = 0; i < CTRL_N; i++)
+        if (v->control[i].lo == v->control[i].hi) return fail(c, 0, control_names[i], "no travel (lo_deg = hi_deg)");
     if (load_airfoil(&v->main_table, c->path, v->main_airfoil, c, "main.airfoil")) return -1;
     if (load_airfoil(&v->tail_table, c->path, v->tail_airfoil, c, "tail.airfoil")) return -1;
     v->main.airfoil = &v->main_table;

@@ -12,8 +12,10 @@ int main(void)
 {
     static struct vehicle v;
     char err[512];
-    if (!CHECK(vehicle_load(&v, "lut/vehicles/bo105.txt", err, sizeof err) == 0, "load bo105: %s", err))
+    if (vehicle_load(&v, "lut/vehicles/bo105.txt", err, sizeof err) != 0) {
+        CHECK(0, "load bo105: %s", err);
         return CHECK_DONE();
+    }
     heli h;
     CHECK(heli_init(&h, &v, err, sizeof err) == 0, "heli_init");
     trim_setup s = { .kind = TRIM_HOVER, .height = 500 };

@@ -1,0 +1,83 @@
+/*
+** test_vehicle.c: the vehicle file: the Bo105 loads with its documented
+** values, controls map percent to pitch, and every kind of bad input is an
+** error naming the file, the line and the key.
+*/
+#include "check.h"
+#include "vehicle.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#define DEG (M_PI / 180)
+
+/* Writes the Bo105 file with one line replaced (or appended), loads it. */
+static int load_variant(struct vehicle *v, const char *match, const char *line, char *err, size_t n)
+{
+    FILE *in = fopen("lut/vehicles/bo105.txt", "r"), *out = fopen("lut/vehicles/test_variant.txt", "w");
+    if (!in || !out) { if (in) fclose(in); if (out) fclose(out); snprintf(err, n, "cannot write"); return -9; }
+    char buf[1024];
+    int done = 0;
+    while (fgets(buf, sizeof buf, in)) {
+        if (match && !done && strncmp(buf, match, strlen(match)) == 0) { fputs(line, out); done = 1; }
+        else fputs(buf, out);
+    }
+    if (!match) fputs(line, out);
+    fclose(in);
+    fclose(out);
+    int rc = vehicle_load(v, "lut/vehicles/test_variant.txt", err, n);
+    remove("lut/vehicles/test_variant.txt");
+    return rc;
+}
+
+int main(void)
+{
+    static struct vehicle v;
+    char err[512];
+    if (vehicle_load(&v, "lut/vehicles/bo105.txt", err, sizeof err) != 0) {
+        CHECK(0, "load bo105: %s", err);
+        return CHECK_DONE();
+    }
+    CHECK(strcmp(v.name, "Bo105") == 0, "name");
+    CHECK_NEAR(v.mass, 2200, 0, "mass 2200 kg");
+    CHECK_NEAR(v.main.radius, 4.91, 0, "rotor radius 4.91 m");
+    CHECK_NEAR(v.main.twist, -8 * DEG, 1e-15, "twist in degrees becomes radians");
+    CHECK_NEAR(v.tail.omega, 44.4 * 5.25, 1e-9, "tail rotor speed from the gear ratio");
+    CHECK(v.ngear == 4, "four skid contact points (%d)", v.ngear);
+    CHECK_NEAR(v.gear[0].pos_b[0], 1.59, 0, "gear.fl.x goes to the gear");
+    CHECK_NEAR(v.main.dcm_hb[2][0], -sin(3 * DEG), 1e-15, "shaft tilted 3 deg forward");
+    CHECK_NEAR(vehicle_control_pitch(&v, CTRL_COLL, 0), 2 * DEG, 1e-15, "collective 0 %% = 2 deg");
+    CHECK_NEAR(vehicle_control_pitch(&v, CTRL_COLL, 100), 18 * DEG, 1e-15, "collective 100 %% = 18 deg");
+    CHECK_NEAR(vehicle_control_pitch(&v, CTRL_LAT, -100), -6 * DEG, 1e-15, "full left stick -6 deg");
+    CHECK_NEAR(vehicle_control_pitch(&v, CTRL_LAT, 0), -1 * DEG, 1e-15, "lateral centre -1 deg");
+    CHECK_NEAR(vehicle_control_pitch(&v, CTRL_PED, 120), -8.4 * DEG, 1e-12, "beyond the travel extrapolates");
+    CHECK_NEAR(vehicle_control_percent(&v, CTRL_LON, vehicle_control_pitch(&v, CTRL_LON, 37)), 37, 1e-12,
+               "percent and pitch are inverses");
+
+    struct { const char *match, *line, *want; } bad[] = {
+        { "main.radius", "main.radius = -3\n", "test_variant.txt:" },
+        { "main.radius", "main.radius = 4.91 m\n", "main.radius: not a number" },
+        { "mass", "masse = 2200\n", "masse: unknown key" },
+        { "mass", "mass = 2200\nmass = 2300\n", "mass: given twice" },
+        { "main.chord", "# chord left out\n", "main.chord: missing" },
+        { "main.blades", "main.blades = 2.5\n", "main.blades: must be a whole number" },
+        { "gear.fl.spring.k", "gear.fl.spring.k = -5\n", "gear.fl.spring.k: value out of range" },
+        { "gear.fl.law", "gear.fl.lw = 0\n", "gear.fl.lw: unknown gear key" },
+        { "main.airfoil", "main.airfoil = ../nothing.csv\n", "main.airfoil:" },
+        { "name", "name\n", "expected key = value" },
+        { "inertia.ixz", "inertia.ixz = 3000\n", "not positive definite" },
+        { "control.lat.hi_deg", "control.lat.hi_deg = -6\n", "control.lat: no travel" },
+    };
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        static struct vehicle w;
+        int rc = load_variant(&w, bad[i].match, bad[i].line, err, sizeof err);
+        CHECK(rc == -1 && strstr(err, bad[i].want) && strstr(err, "test_variant.txt"),
+              "bad input '%.*s' -> error naming file and key: %s", (int)strcspn(bad[i].line, "\n"), bad[i].line, err);
+    }
+    /* The line number is the offending line's. */
+    static struct vehicle w;
+    load_variant(&w, NULL, "tail.cant_deg = lots\n", err, sizeof err);
+    CHECK(strstr(err, ":185: tail.cant_deg: not a number") != NULL, "the error names the line (%s)", err);
+    return CHECK_DONE();
+}
