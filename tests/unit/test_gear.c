@@ -309,10 +309,93 @@ static void test_rollover(rig *r, const double q[3])
     CHECK(left_off, "rollover: the left skid has lifted off");
     CHECK(x[9] > 0, "rollover: rolls toward the push, p %.3f rad/s", x[9]);
     CHECK(slip < 0.02, "rollover: the right skid holds (slip %.4f m/s)", slip);
-    printf("# rollover: h %.3f m, b %.3f m, F %.0f N, I_pivot %.0f kg m^2\n", h, bl, f, ip);
+    printf("# rollover: h %.3f m, b %.3f m, F %.0f N, I_pivot %.0f kg m^2, dp/dt %.3f rad/s^2\n",
+           h, bl, f, ip, dx[9]);
     CHECK_NEAR(dx[9], want, 0.1 * fabs(want),
                "rollover: roll acceleration = (F h - W b) / I_pivot = %.3f rad/s^2", want);
     rig_solver_free(&s);
+}
+
+/* The loads of the held right skid alone, by hand: body rolled right by phi
+** (left skid off the ground), the right bristles across deflected so that
+** each holds friction f N to the left. In earth axes from the CG a right tip
+** sits at b = y cos phi - z_t sin phi to the side and h = y sin phi + z_t cos phi
+** below (z_t = z - s); its strut tilts by phi, so the axial balance gives
+** N (cos phi + f sin phi) = k s with f the friction per unit load (< 0 here).
+** Rolling moment about the CG: -N b - f N h: the load under the right skid
+** rolls left, the held friction (f < 0, resisting a push to the right) rolls
+** right, toward the push. Pitch x N and yaw x f N, then rotated into body axes. */
+static void test_pivot_loads(const rig *r)
+{
+    double phi = 0.05, depth = 0.08, x[RIG_NX + 8] = { 0 }, br[8] = { 0 };
+    double f[3], m[3], dz[8];
+    gear_contact_out out[4];
+    gear_body b;
+    x[3] = phi;
+    /* right tips (y = 1.30, z = 1.29) 8 cm deep */
+    x[2] = r->ground_z - (HALF_TRACK * sin(phi) + Z_SKID * cos(phi)) + depth;
+    for (int i = 0; i < 4; i++) if (r->gear[i].pos_b[1] > 0) br[2 * i + 1] = 2e-3;
+    rig_body(r, x, &b);
+    gear_loads(r->gear, 4, &b, br, f, m, dz, out);
+    double ny = 0, nz = 0, my = 0, mz = 0, mx = 0, mxn = 0, worst = 0;
+    int left_off = 1;
+    for (int i = 0; i < 4; i++) {
+        const gear_point *g = &r->gear[i];
+        if (g->pos_b[1] < 0) { left_off &= !out[i].in_contact; continue; }
+        double s = depth / cos(phi), n = out[i].normal;
+        double fy = -g->across.sigma0 * br[2 * i + 1];          /* held: dz = 0, vr = 0 */
+        double zt = Z_SKID - s;
+        double bl = HALF_TRACK * cos(phi) - zt * sin(phi), h = HALF_TRACK * sin(phi) + zt * cos(phi);
+        worst = fmax(worst, fabs(n * (cos(phi) + fy * sin(phi)) - g->spring.k * s));
+        worst = fmax(worst, fabs(out[i].compression - s));
+        ny += fy * n;                 /* earth force: friction y, load up (-z) */
+        nz += -n;
+        mx += bl * (-n) - h * (fy * n);
+        my += g->pos_b[0] * n;        /* pitch: -x F_z, level in pitch */
+        mz += g->pos_b[0] * fy * n;   /* yaw: x F_y */
+        mxn += bl * (-n);
+    }
+    /* earth to body: roll by phi about x */
+    double fb_y = cos(phi) * ny + sin(phi) * nz, fb_z = -sin(phi) * ny + cos(phi) * nz;
+    double mb_y = cos(phi) * my + sin(phi) * mz, mb_z = -sin(phi) * my + cos(phi) * mz;
+    CHECK(left_off, "pivot: the left skid is off the ground at phi 0.05");
+    CHECK(worst < 1e-6, "pivot: compression depth / cos phi, axial balance N (cos phi + f sin phi) = k s");
+    CHECK(dz[3] == 0 && dz[7] == 0, "pivot: the held bristles keep their deflection");
+    CHECK_NEAR(f[1], fb_y, 1e-6 * fabs(fb_y), "pivot: side force by hand (%.1f N)", fb_y);
+    CHECK_NEAR(f[2], fb_z, 1e-6 * fabs(fb_z), "pivot: vertical force by hand (%.1f N)", fb_z);
+    CHECK_NEAR(m[0], mx, 1e-6 * fabs(mx), "pivot: rolling moment -N b - f N h = %.1f N m", mx);
+    CHECK_NEAR(m[1], mb_y, 1e-6 * fabs(mb_y) + 1e-6, "pivot: pitching moment by hand");
+    CHECK_NEAR(m[2], mb_z, 1e-6 * fabs(mb_z) + 1e-6, "pivot: yawing moment by hand");
+    CHECK(m[0] > mxn && mxn < 0,
+          "pivot: the load rolls left (%.0f N m), the held friction rolls right (+%.0f N m)",
+          mxn, m[0] - mxn);
+}
+
+/* The heading axes: nose east (psi 90 deg), moving east and south. */
+static void test_heading(const rig *r)
+{
+    double x[RIG_NX + 8] = { 0 }, br[8] = { 0 }, f[3], m[3], dz[8];
+    gear_contact_out out[4];
+    gear_body b;
+    x[2] = r->ground_z - Z_SKID + 0.05;
+    x[5] = M_PI / 2;
+    x[6] = 1.0;    /* forward = east */
+    x[7] = 0.5;    /* right = south */
+    rig_body(r, x, &b);
+    gear_loads(r->gear, 4, &b, br, f, m, dz, out);
+    CHECK_NEAR(out[0].slip[0], 1.0, 1e-12, "heading: slip along = forward speed, nose east");
+    CHECK_NEAR(out[0].slip[1], 0.5, 1e-12, "heading: slip across = rightward speed");
+    CHECK(dz[0] > 0 && dz[1] > 0 && out[0].friction[0] < 0 && out[0].friction[1] < 0,
+          "heading: bristles load with the slip, friction opposes it");
+    /* yawing at r about the CG: a front-right patch moves right and back by hand */
+    memset(x + 6, 0, 6 * sizeof(double));
+    x[5] = 0;
+    x[11] = 0.2;
+    rig_body(r, x, &b);
+    gear_loads(r->gear, 4, &b, br, f, m, dz, out);
+    const gear_point *g = &r->gear[1];
+    CHECK_NEAR(out[1].slip[0], -0.2 * g->pos_b[1], 1e-12, "heading: yaw rate moves %s by -r y", g->name);
+    CHECK_NEAR(out[1].slip[1], 0.2 * g->pos_b[0], 1e-12, "heading: and by +r x");
 }
 
 /* Airborne: no load, bristles relax at 1/relax_time; touching with no
@@ -377,6 +460,8 @@ int main(void)
     test_drop(&r, 0.1, 0.3, 1, 2, 12.0);
     test_side_push(&r, q);
     test_rollover(&r, q);
+    test_pivot_loads(&r);
+    test_heading(&r);
     test_airborne(&r);
     return CHECK_DONE();
 }
