@@ -225,8 +225,8 @@ static void earth_to_body(const double m[3][3], const double ve[3], double vb[3]
 /* Heading axes in the ground plane: body x projected, and 90 deg right of it. */
 static void heading_axes(const double m[3][3], double hx[2], double hy[2])
 {
-    double a = m[0][0], b = m[0][1], len = hypot(a, b);
-    if (len < 1e-9) { a = -m[1][1]; b = m[1][0]; len = hypot(a, b); }   /* nose vertical */
+    double a = m[0][0], b = m[0][1], len = sqrt(a * a + b * b);
+    if (len < 1e-9) { a = -m[1][1]; b = m[1][0]; len = sqrt(a * a + b * b); }   /* nose vertical */
     hx[0] = a / len; hx[1] = b / len;
     hy[0] = -hx[1]; hy[1] = hx[0];
 }

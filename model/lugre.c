@@ -9,11 +9,14 @@
 
 double lugre_stribeck(const lugre_params *p, double vr)
 {
-    return p->mu_c + (p->mu_s - p->mu_c) * exp(-pow(fabs(vr / p->v_s), p->alpha));
+    double u = fabs(vr / p->v_s);
+    double e = p->alpha == 2 ? u * u : p->alpha == 1 ? u : pow(u, p->alpha);   /* pow is slow */
+    return p->mu_c + (p->mu_s - p->mu_c) * exp(-e);
 }
 
 double lugre_bristle_rate(const lugre_params *p, double vr, double z)
 {
+    if (vr == 0) return 0;   /* held: the bristle keeps its deflection */
     return vr - p->sigma0 * fabs(vr) * z / lugre_stribeck(p, vr);
 }
 
