@@ -22,6 +22,7 @@
 **   oleo.c_comp          orifice coefficient compressing [N s^2/m^2], >= 0
 **   oleo.c_rebound       orifice coefficient extending [N s^2/m^2], >= 0
 **   oleo.tyre_k          tyre stiffness in series [N/m], > 0
+**   oleo.c_lin           linear damping on the compression rate [N s/m], >= 0
 **   along.KEY, across.KEY  LuGre parameters (KEY sigma0 [1/m], sigma1 [s/m],
 **                        sigma2 [s/m], mu_c, mu_s, v_s [m/s], alpha)
 **   relax_time           airborne bristle relaxation time constant [s], > 0
@@ -67,6 +68,7 @@ void gear_point_init(gear_point *g, const char *name)
     g->oleo.c_comp = 5e3;
     g->oleo.c_rebound = 15e3;
     g->oleo.tyre_k = 300e3;
+    g->oleo.c_lin = 1500;   /* damping ratio ~0.06 on the tyre under 550 kg */
     /* Skid on concrete: bristle dynamics of the vehicle-tyre set (sigma0 181,
     ** sigma1 10, sigma2 0.02, v_s 0.035), coefficients mu 0.45 / 0.55, alpha 2. */
     lugre_params skid = { 181.0, 10.0, 0.02, 0.45, 0.55, 0.035, 2.0 };
@@ -75,29 +77,32 @@ void gear_point_init(gear_point *g, const char *name)
     g->relax_time = 0.02;
 }
 
-/* A key that sets one double of the point, with its range. */
+/* A key that sets one double of the point, with its range and the message
+** gear_check gives when the field is out of it. */
 typedef struct {
     const char *key;
     size_t offset;
     double low, high;
     int strict;   /* value must exceed low */
+    const char *problem;
 } gear_key;
 
-#define GK(name, field, lo, hi, st) { name, offsetof(gear_point, field), lo, hi, st }
+#define GK(name, field, lo, hi, st, msg) { name, offsetof(gear_point, field), lo, hi, st, msg }
 static const gear_key gear_keys[] = {
-    GK("x", pos_b[0], -50, 50, 0),
-    GK("y", pos_b[1], -50, 50, 0),
-    GK("z", pos_b[2], -50, 50, 0),
-    GK("spring.k", spring.k, 0, 1e9, 1),
-    GK("spring.c", spring.c, 0, 1e8, 0),
-    GK("oleo.p0", oleo.p0, 0, 1e9, 1),
-    GK("oleo.area", oleo.area, 0, 1, 1),
-    GK("oleo.v0", oleo.v0, 0, 10, 1),
-    GK("oleo.n", oleo.n, 1.0, 1.4, 0),
-    GK("oleo.c_comp", oleo.c_comp, 0, 1e8, 0),
-    GK("oleo.c_rebound", oleo.c_rebound, 0, 1e8, 0),
-    GK("oleo.tyre_k", oleo.tyre_k, 0, 1e10, 1),
-    GK("relax_time", relax_time, 0, 10, 1),
+    GK("x", pos_b[0], -50, 50, 0, "x out of range (|x| <= 50 m)"),
+    GK("y", pos_b[1], -50, 50, 0, "y out of range (|y| <= 50 m)"),
+    GK("z", pos_b[2], -50, 50, 0, "z out of range (|z| <= 50 m)"),
+    GK("spring.k", spring.k, 0, 1e9, 1, "spring.k must be in (0, 1e9] N/m"),
+    GK("spring.c", spring.c, 0, 1e8, 0, "spring.c must be in [0, 1e8] N s/m"),
+    GK("oleo.p0", oleo.p0, 0, 1e9, 1, "oleo.p0 must be in (0, 1e9] Pa"),
+    GK("oleo.area", oleo.area, 0, 1, 1, "oleo.area must be in (0, 1] m^2"),
+    GK("oleo.v0", oleo.v0, 0, 10, 1, "oleo.v0 must be in (0, 10] m^3"),
+    GK("oleo.n", oleo.n, 1.0, 1.4, 0, "oleo.n must be in [1.0, 1.4]"),
+    GK("oleo.c_comp", oleo.c_comp, 0, 1e8, 0, "oleo.c_comp must be in [0, 1e8] N s^2/m^2"),
+    GK("oleo.c_rebound", oleo.c_rebound, 0, 1e8, 0, "oleo.c_rebound must be in [0, 1e8] N s^2/m^2"),
+    GK("oleo.tyre_k", oleo.tyre_k, 0, 1e10, 1, "oleo.tyre_k must be in (0, 1e10] N/m"),
+    GK("oleo.c_lin", oleo.c_lin, 0, 1e8, 0, "oleo.c_lin must be in [0, 1e8] N s/m"),
+    GK("relax_time", relax_time, 0, 10, 1, "relax_time must be in (0, 10] s"),
 };
 #undef GK
 
@@ -129,21 +134,13 @@ const char *gear_check(const gear_point *g)
 {
     static const char *const along[] = LUGRE_PROBLEMS("along");
     static const char *const across[] = LUGRE_PROBLEMS("across");
-    static const char *const range[] = {
-        "x out of range (|x| <= 50 m)", "y out of range (|y| <= 50 m)",
-        "z out of range (|z| <= 50 m)", "spring.k must be > 0",
-        "spring.c must be >= 0", "oleo.p0 must be > 0", "oleo.area must be in (0, 1] m^2",
-        "oleo.v0 must be in (0, 10] m^3", "oleo.n must be in 1.0 .. 1.4",
-        "oleo.c_comp must be >= 0", "oleo.c_rebound must be >= 0",
-        "oleo.tyre_k must be > 0", "relax_time must be in (0, 10] s",
-    };
     int bad;
     if (g->name[0] == '\0') return "the contact point has no name";
     if (g->law != GEAR_STRUT_SPRING && g->law != GEAR_STRUT_OLEO)
         return "law must be 0 (spring) or 1 (oleo)";
     for (size_t i = 0; i < sizeof gear_keys / sizeof gear_keys[0]; i++) {
         const gear_key *k = &gear_keys[i];
-        if (!in_range(k, *(const double *)((const char *)g + k->offset))) return range[i];
+        if (!in_range(k, *(const double *)((const char *)g + k->offset))) return k->problem;
     }
     if ((bad = lugre_check(&g->along)) != 0) return along[bad - 1];
     if ((bad = lugre_check(&g->across)) != 0) return across[bad - 1];
@@ -184,15 +181,15 @@ static double oleo_stroke(const gear_oleo *o, double s)
 
 static double oleo_force(const gear_oleo *o, double s, double sdot)
 {
-    double so = oleo_stroke(o, s);
+    double so = oleo_stroke(o, s), f = o->c_lin * sdot;
     if (so <= 0) {
-        double f = o->tyre_k * s;
-        return f > 0 ? f : 0;
+        f += o->tyre_k * s;
+    } else {
+        double fgas = gas_force(o, so);
+        double kgas = o->n * o->area * fgas / (o->v0 - o->area * so);
+        double vo = sdot * o->tyre_k / (o->tyre_k + kgas);   /* quasi-static split */
+        f += fgas + (vo > 0 ? o->c_comp : o->c_rebound) * vo * fabs(vo);
     }
-    double fgas = gas_force(o, so);
-    double kgas = o->n * o->area * fgas / (o->v0 - o->area * so);
-    double vo = sdot * o->tyre_k / (o->tyre_k + kgas);   /* quasi-static split */
-    double f = fgas + (vo > 0 ? o->c_comp : o->c_rebound) * vo * fabs(vo);
     return f > 0 ? f : 0;
 }
 

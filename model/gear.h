@@ -70,7 +70,9 @@ typedef struct {
 
 /* Oleo: gas F = p0 A (V0 / (V0 - A s_o))^n on the oleo stroke s_o, orifice
 ** c |ds_o/dt| ds_o/dt (c_comp compressing, c_rebound extending), in series
-** with a tyre of stiffness tyre_k that takes the first p0 A of load. */
+** with a tyre of stiffness tyre_k that takes the first p0 A of load; c_lin
+** is a linear damping on the whole compression rate (tyre hysteresis, seal
+** friction), without which small motions on the tyre never die out. */
 typedef struct {
     double p0;               /* gas pressure at full extension [Pa] */
     double area;             /* piston area [m^2] */
@@ -79,6 +81,7 @@ typedef struct {
     double c_comp;           /* orifice coefficient in compression [N s^2/m^2] */
     double c_rebound;        /* orifice coefficient in rebound [N s^2/m^2] */
     double tyre_k;           /* tyre stiffness [N/m] */
+    double c_lin;            /* linear damping on ds/dt [N s/m] */
 } gear_oleo;
 
 struct gear_point {

@@ -135,20 +135,69 @@ static void test_static_oleo(const rig *base)
     CHECK(worst < 1e-9, "oleo static: stroke = tyre + gas stroke by hand (worst %.2g m)", worst);
 }
 
+/* The oleo law at one point, level: the stroke split by bisection (not the
+** code's Newton), then gas + orifice + linear damping by hand; the orifice
+** is stiffer in rebound, and a fast rebound clips the force to zero. */
+static double oleo_hand(const gear_oleo *o, double s, double sdot)
+{
+    double lo = 0, hi = s, so;
+    if (o->tyre_k * s <= o->p0 * o->area) return fmax(0, o->tyre_k * s + o->c_lin * sdot);
+    for (int i = 0; i < 200; i++) {
+        so = 0.5 * (lo + hi);
+        double gas = o->p0 * o->area * pow(o->v0 / (o->v0 - o->area * so), o->n);
+        if (gas > o->tyre_k * (s - so)) hi = so; else lo = so;
+    }
+    so = 0.5 * (lo + hi);
+    double gas = o->p0 * o->area * pow(o->v0 / (o->v0 - o->area * so), o->n);
+    double kgas = o->n * o->area * gas / (o->v0 - o->area * so);
+    double vo = sdot * o->tyre_k / (o->tyre_k + kgas);
+    double f = gas + (vo > 0 ? o->c_comp : o->c_rebound) * vo * fabs(vo) + o->c_lin * sdot;
+    return fmax(0, f);
+}
+
+static void test_oleo_law(void)
+{
+    gear_point g;
+    gear_point_init(&g, "wheel");
+    gear_set_param(&g, "law", GEAR_STRUT_OLEO);
+    gear_set_param(&g, "z", 1.0);
+    const double cases[][2] = { { 0.005, 0 }, { 0.1, 0 }, { 0.1, 0.5 }, { 0.1, -0.5 }, { 0.1, -3 } };
+    double fs[5], worst = 0;
+    for (int k = 0; k < 5; k++) {
+        gear_body b;
+        double f[3], m[3], br[2] = { 0 }, dz[2];
+        memset(&b, 0, sizeof b);
+        b.dcm_be[0][0] = b.dcm_be[1][1] = b.dcm_be[2][2] = 1;
+        b.pos_e[2] = -1.0 + cases[k][0];
+        b.vel_b[2] = cases[k][1];
+        gear_loads(&g, 1, &b, br, f, m, dz, NULL);
+        fs[k] = -f[2];
+        double want = oleo_hand(&g.oleo, cases[k][0], cases[k][1]);
+        worst = fmax(worst, fabs(fs[k] - want) / fmax(want, 1.0));
+    }
+    CHECK(worst < 1e-9, "oleo law: tyre, gas, orifice and linear damping by hand (worst %.2g)", worst);
+    CHECK_NEAR(fs[0], g.oleo.tyre_k * 0.005, 1e-6, "oleo law: below the preload only the tyre gives");
+    CHECK(fs[1] - fs[3] > fs[2] - fs[1], "oleo law: rebound damping (%.0f N) > compression (%.0f N)",
+          fs[1] - fs[3], fs[2] - fs[1]);
+    CHECK(fs[4] == 0, "oleo law: a fast rebound clips to zero, never pulls");
+}
+
 /* Dropped level from `height`: free flight keeps the energy; the energy
 ** with the strut springs' (1/2 k s^2) never grows; every airborne phase
 ** after a bounce has less than the one before; the body comes to rest at the
 ** static equilibrium q; the gear never pulls. With the Bo105's damping ratio
 ** 0.4 a rebound needs an upward speed above 2 g c / k (1.1 m/s) when the
 ** damper lets go, so the bounce count is checked on a lightly damped copy
-** with the skids moved to +-1.14 m around the CG (pure heave, no rocking). */
+** with the skids moved to +-1.14 m around the CG (pure heave, no rocking).
+** zeta 0 puts oleo struts (with their default tyre) on the four points. */
 static void test_drop(const rig *base, double zeta, double height, int centred,
                       int min_bounces, double t_end)
 {
     rig rr = *base, *r = &rr;
     double x0[RIG_NX + 8] = { 0 }, q[3], xs[RIG_NX + 8];
     for (int i = 0; i < 4; i++) {
-        r->gear[i].spring.c = 2 * zeta * sqrt(r->gear[i].spring.k * 550.0);
+        if (zeta > 0) r->gear[i].spring.c = 2 * zeta * sqrt(r->gear[i].spring.k * 550.0);
+        else gear_set_param(&r->gear[i], "law", GEAR_STRUT_OLEO);   /* zeta 0: the oleo */
         if (centred) r->gear[i].pos_b[0] -= 0.45;   /* 1.14 and -1.14 */
     }
     CHECK(solve_static(r, q, xs) == 0, "drop: the static equilibrium converges");
@@ -174,19 +223,24 @@ static void test_drop(const rig *base, double zeta, double height, int centred,
             if (out[i].in_contact) airborne = 0;
             if (out[i].normal < 0) pulled = 1;
             clipped += out[i].in_contact && out[i].normal == 0;
-            e += 0.5 * r->gear[i].spring.k * out[i].compression * out[i].compression;
+            if (zeta > 0) e += 0.5 * r->gear[i].spring.k * out[i].compression * out[i].compression;
         }
-        if (e - e_prev > rise) rise = e - e_prev;
+        if (zeta > 0 && e - e_prev > rise) rise = e - e_prev;
         e_prev = e;
         if (!touched && airborne) drift = fmax(drift, fabs(rig_energy(r, x) - e0));
         if (!airborne) touched = 1;
         if (airborne && !was_airborne && phases < 16) e_phase[phases++] = rig_energy(r, x);
         was_airborne = airborne;
     }
-    CHECK(!fail, "drop zeta %.1f from %.1f m%s: CVODE BDF integrates %.0f s", zeta, height,
-          centred ? ", skids centred on the CG" : "", t_end);
+    if (zeta > 0)
+        CHECK(!fail, "drop zeta %.1f from %.1f m%s: CVODE BDF integrates %.0f s", zeta, height,
+              centred ? ", skids centred on the CG" : "", t_end);
+    else
+        CHECK(!fail, "drop on oleo struts from %.1f m: CVODE BDF integrates %.0f s", height, t_end);
     CHECK(drift < 1e-6 * fabs(e0), "drop: free fall keeps the energy (drift %.2g J)", drift);
-    CHECK(rise < 1e-6 * fabs(e0), "drop: energy with the strut springs never grows (%.2g J)", rise);
+    if (zeta > 0)
+        CHECK(rise < 1e-6 * fabs(e0), "drop: energy with the strut springs never grows (%.2g J)",
+              rise);
     CHECK(phases >= min_bounces, "drop: %d bounces (at least %d)", phases, min_bounces);
     double e_land = e0;
     int down = 1;
@@ -200,8 +254,12 @@ static void test_drop(const rig *base, double zeta, double height, int centred,
     CHECK(clipped > 0, "drop: met rebound with the damper asking to pull (%d samples at N = 0)",
           clipped);
     double *x = rig_state(&s);
-    CHECK_NEAR(x[2], q[0], 1e-4, "drop: settles at the static CG position (%.5f m)", q[0]);
-    CHECK_NEAR(x[4], q[2], 1e-4, "drop: settles at the static pitch (%.5f rad)", q[2]);
+    /* Held patches lock in some of the landing's horizontal loads (rest on
+    ** friction is not unique); on the oleo's very unequal strokes (1 and 13
+    ** cm) those couples shift the rest attitude a little more. */
+    double tol = zeta > 0 ? 1e-4 : 5e-4;
+    CHECK_NEAR(x[2], q[0], tol, "drop: settles at the static CG position (%.5f m)", q[0]);
+    CHECK_NEAR(x[4], q[2], tol, "drop: settles at the static pitch (%.5f rad)", q[2]);
     CHECK(fabs(x[8]) < 1e-4 && fabs(x[10]) < 1e-4, "drop: at rest at the end (w %.2g, q %.2g)",
           x[8], x[10]);
     rig_solver_free(&s);
@@ -458,6 +516,8 @@ int main(void)
     test_static_oleo(&r);
     test_drop(&r, 0.4, 0.3, 0, 0, 6.0);
     test_drop(&r, 0.1, 0.3, 1, 2, 12.0);
+    test_drop(&r, 0, 0.5, 0, 0, 10.0);
+    test_oleo_law();
     test_side_push(&r, q);
     test_rollover(&r, q);
     test_pivot_loads(&r);
