@@ -26,10 +26,21 @@
 **   along.KEY, across.KEY  LuGre parameters (KEY sigma0 [1/m], sigma1 [s/m],
 **                        sigma2 [s/m], mu_c, mu_s, v_s [m/s], alpha)
 **   relax_time           airborne bristle relaxation time constant [s], > 0
+**   combined             1: combined slip (default; a sliding skid), 0: each
+**                        direction on its own (a wheel rolling along while
+**                        gripping across)
+**
+** Combined slip: with combined = 1 both bristle laws use the patch's sliding
+** speed |v| (the magnitude in the ground plane) in place of their own |vr|:
+** dz_i/dt = v_i - sigma0_i |v| z_i / g_i(|v|), so steady sliding gives
+** friction g_i(|v|) v_i / |v| (a circle when the directions are alike): a skid
+** sliding forward offers little side grip. With combined = 0 the directions
+** are independent (a wheel: rolling along, gripping across), and the friction
+** vector may reach sqrt 2 times mu N when both slide.
 **
 ** Simplifications (named for the README):
-**   - independent LuGre laws along and across (no combined-slip coupling of the
-**     two bristles, no tyre relaxation-length or aligning moment);
+**   - lumped LuGre, no distributed brush, no tyre relaxation length or
+**     aligning moment, no wheel spin state;
 **   - the strut is rigid except along its axis; the normal load N follows
 **     from the axial equilibrium of the massless tip, N (cos tilt - f . z_h) =
 **     F_strut, with f the friction per unit load;
@@ -75,6 +86,7 @@ void gear_point_init(gear_point *g, const char *name)
     g->along = skid;
     g->across = skid;
     g->relax_time = 0.02;
+    g->combined = 1;
 }
 
 /* A key that sets one double of the point, with its range and the message
@@ -118,6 +130,11 @@ int gear_set_param(gear_point *g, const char *key, double value)
         g->law = (int)value;
         return 0;
     }
+    if (strcmp(key, "combined") == 0) {
+        if (value != 0 && value != 1) return -2;
+        g->combined = (int)value;
+        return 0;
+    }
     if (strncmp(key, "along.", 6) == 0) return lugre_set(&g->along, key + 6, value);
     if (strncmp(key, "across.", 7) == 0) return lugre_set(&g->across, key + 7, value);
     for (size_t i = 0; i < sizeof gear_keys / sizeof gear_keys[0]; i++) {
@@ -138,6 +155,7 @@ const char *gear_check(const gear_point *g)
     if (g->name[0] == '\0') return "the contact point has no name";
     if (g->law != GEAR_STRUT_SPRING && g->law != GEAR_STRUT_OLEO)
         return "law must be 0 (spring) or 1 (oleo)";
+    if (g->combined != 0 && g->combined != 1) return "combined must be 0 or 1";
     for (size_t i = 0; i < sizeof gear_keys / sizeof gear_keys[0]; i++) {
         const gear_key *k = &gear_keys[i];
         if (!in_range(k, *(const double *)((const char *)g + k->offset))) return k->problem;
@@ -268,8 +286,9 @@ static void point_loads(const gear_point *g, const gear_body *b, const double z[
     double vr[2] = { vt_e[0] * hx[0] + vt_e[1] * hx[1], vt_e[0] * hy[0] + vt_e[1] * hy[1] };
 
     /* Friction per unit normal load, then N from the tip's axial balance. */
-    dz[0] = lugre_bristle_rate(&g->along, vr[0], z[0]);
-    dz[1] = lugre_bristle_rate(&g->across, vr[1], z[1]);
+    double speed = sqrt(vr[0] * vr[0] + vr[1] * vr[1]);
+    dz[0] = lugre_bristle_rate2(&g->along, vr[0], g->combined ? speed : fabs(vr[0]), z[0]);
+    dz[1] = lugre_bristle_rate2(&g->across, vr[1], g->combined ? speed : fabs(vr[1]), z[1]);
     double f[2] = { lugre_friction(&g->along, vr[0], z[0], dz[0]),
                     lugre_friction(&g->across, vr[1], z[1], dz[1]) };
     double zbx = m[2][0] * hx[0] + m[2][1] * hx[1], zby = m[2][0] * hy[0] + m[2][1] * hy[1];

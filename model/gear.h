@@ -92,6 +92,8 @@ struct gear_point {
     gear_oleo oleo;
     lugre_params along;      /* friction along the heading (body x on the ground) */
     lugre_params across;     /* friction across the heading */
+    int combined;            /* 1: both bristles see the slip speed (sliding skid);
+                                0: each its own component (rolling wheel) */
     double relax_time;       /* airborne bristle relaxation time constant [s] */
 };
 
@@ -107,7 +109,12 @@ const char *gear_check(const gear_point *g);
 
 /* Loads of n contact points at the CG in body axes, and the time derivatives
 ** of the 2n bristle states (bristle[2i] along, bristle[2i+1] across the
-** heading of point i). out (n entries) may be NULL. */
+** heading of point i). out (n entries) may be NULL.
+** Integrating: the bristles are metres of deflection, at most about
+** mu_s / sigma0 (3 mm for the skid defaults): give them an absolute tolerance
+** near 1e-7 m. A sliding bristle is stiff (time constant g / (sigma0 |vr|),
+** 3 ms at 1 m/s), so use BDF with a Jacobian (CVODE's difference quotient
+** is fine). Start at rest on the ground with zero bristles. */
 void gear_loads(const gear_point *g, int n, const gear_body *b, const double *bristle,
                 double force_b[3], double moment_b[3], double *dbristle,
                 gear_contact_out *out);

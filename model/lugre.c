@@ -14,10 +14,15 @@ double lugre_stribeck(const lugre_params *p, double vr)
     return p->mu_c + (p->mu_s - p->mu_c) * exp(-e);
 }
 
+double lugre_bristle_rate2(const lugre_params *p, double vr, double speed, double z)
+{
+    if (speed == 0) return 0;   /* held: the bristle keeps its deflection */
+    return vr - p->sigma0 * speed * z / lugre_stribeck(p, speed);
+}
+
 double lugre_bristle_rate(const lugre_params *p, double vr, double z)
 {
-    if (vr == 0) return 0;   /* held: the bristle keeps its deflection */
-    return vr - p->sigma0 * fabs(vr) * z / lugre_stribeck(p, vr);
+    return lugre_bristle_rate2(p, vr, fabs(vr), z);
 }
 
 double lugre_friction(const lugre_params *p, double vr, double z, double dz)

@@ -21,6 +21,12 @@ double lugre_stribeck(const lugre_params *p, double vr);
 /* dz/dt of the bristle deflection z at patch velocity vr. */
 double lugre_bristle_rate(const lugre_params *p, double vr, double z);
 
+/* The same with the sliding speed given apart: for combined slip, speed is
+** the magnitude of the patch's velocity in the ground plane and vr its
+** component in this direction, so that steady sliding gives the friction
+** g(speed) along the velocity (a Coulomb circle for equal directions). */
+double lugre_bristle_rate2(const lugre_params *p, double vr, double speed, double z);
+
 /* Friction per unit normal load, given the bristle state and its rate. */
 double lugre_friction(const lugre_params *p, double vr, double z, double dz);
 

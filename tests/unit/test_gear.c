@@ -456,6 +456,84 @@ static void test_heading(const rig *r)
     CHECK_NEAR(out[1].slip[1], 0.2 * g->pos_b[0], 1e-12, "heading: and by +r x");
 }
 
+/* The bristles alone under a body held at a fixed state (CVODE BDF). */
+typedef struct { const rig *r; gear_body b; } frozen;
+
+static int frozen_rhs(realtype t, N_Vector y, N_Vector yd, void *ud)
+{
+    const frozen *fz = ud;
+    double f[3], m[3];
+    (void)t;
+    gear_loads(fz->r->gear, fz->r->n, &fz->b, N_VGetArrayPointer(y), f, m,
+               N_VGetArrayPointer(yd), NULL);
+    return 0;
+}
+
+static int settle_bristles(const rig *r, const gear_body *b, double t_end, double *z)
+{
+    frozen fz = { r, *b };
+    SUNContext ctx;
+    realtype t;
+    int n = 2 * r->n, rc = -1;
+    if (SUNContext_Create(NULL, &ctx)) return -1;
+    N_Vector y = N_VNew_Serial(n, ctx);
+    N_VConst(0.0, y);
+    void *cv = CVodeCreate(CV_BDF, ctx);
+    SUNMatrix A = SUNDenseMatrix(n, n, ctx);
+    SUNLinearSolver LS = SUNLinSol_Dense(y, A, ctx);
+    if (cv && !CVodeInit(cv, frozen_rhs, 0.0, y) && !CVodeSStolerances(cv, 1e-10, 1e-13)
+        && !CVodeSetUserData(cv, &fz) && !CVodeSetLinearSolver(cv, LS, A)
+        && !CVodeSetMaxNumSteps(cv, 50000))
+        rc = CVode(cv, t_end, y, &t, CV_NORMAL) < 0 ? -1 : 0;
+    memcpy(z, N_VGetArrayPointer(y), sizeof(double) * n);
+    CVodeFree(&cv);
+    SUNLinSolFree(LS);
+    SUNMatDestroy(A);
+    N_VDestroy(y);
+    SUNContext_Free(&ctx);
+    return rc;
+}
+
+/* A skid sliding forward at 1 m/s with 5 cm/s of side slip: with combined
+** slip the friction lies along the velocity, g(|v|) v_i / |v| + sigma2 v_i
+** per unit load (little side grip); independent, the side friction is the
+** full g(0.05) + sigma2 0.05. g is written out here. */
+static void test_combined_slip(const rig *base)
+{
+    rig r = *base;
+    double x[RIG_NX + 8] = { 0 }, z[8], f[3], m[3], dz[8];
+    gear_contact_out out[4];
+    gear_body b;
+    x[2] = r.ground_z - Z_SKID + 0.05;
+    x[6] = 1.0;
+    x[7] = 0.05;
+    rig_body(&r, x, &b);
+    for (int pass = 0; pass < 2; pass++) {
+        for (int i = 0; i < 4; i++) r.gear[i].combined = pass == 0;
+        CHECK(settle_bristles(&r, &b, 1.0, z) == 0, "%s slip: bristles settle",
+              pass ? "independent" : "combined");
+        gear_loads(r.gear, 4, &b, z, f, m, dz, out);
+        const lugre_params *p = &r.gear[0].across;
+        double v = hypot(x[6], x[7]), gv = p->mu_c + (p->mu_s - p->mu_c) * exp(-pow(v / p->v_s, p->alpha));
+        double gy = p->mu_c + (p->mu_s - p->mu_c) * exp(-pow(x[7] / p->v_s, p->alpha));
+        double fx = out[0].friction[0] / out[0].normal, fy = out[0].friction[1] / out[0].normal;
+        if (pass == 0) {
+            CHECK_NEAR(fx, -(gv * x[6] / v + p->sigma2 * x[6]), 1e-7,
+                       "combined slip: along friction g(|v|) v_x / |v| + sigma2 v_x");
+            CHECK_NEAR(fy, -(gv * x[7] / v + p->sigma2 * x[7]), 1e-7,
+                       "combined slip: side friction g(|v|) v_y / |v| + sigma2 v_y = %.4f",
+                       gv * x[7] / v + p->sigma2 * x[7]);
+        } else {
+            CHECK_NEAR(fy, -(gy + p->sigma2 * x[7]), 1e-7,
+                       "independent: side friction g(v_y) + sigma2 v_y = %.4f", gy + p->sigma2 * x[7]);
+            CHECK(hypot(fx, fy) > 1.2 * p->mu_c, "independent: |f| %.3f exceeds mu_c (up to sqrt 2)",
+                  hypot(fx, fy));
+        }
+    }
+    int bad = gear_set_param(&r.gear[0], "combined", 2);
+    CHECK(bad == -2, "combined 2 is out of range");
+}
+
 /* Airborne: no load, bristles relax at 1/relax_time; touching with no
 ** load (rebounding) or held at vr = 0 gives finite, well-defined rates. */
 static void test_airborne(const rig *r)
@@ -522,6 +600,7 @@ int main(void)
     test_rollover(&r, q);
     test_pivot_loads(&r);
     test_heading(&r);
+    test_combined_slip(&r);
     test_airborne(&r);
     return CHECK_DONE();
 }
