@@ -47,7 +47,8 @@
 **   - flat ground plane, no ground elasticity, no skid-tube bending;
 **   - oleo and tyre split the load quasi-statically on the gas spring; the
 **     orifice rate is the compression rate times that split;
-**   - airborne bristles relax exponentially to zero (no friction, no memory).
+**   - airborne bristles relax exponentially to zero (no friction, no memory);
+**   - the bristle damping sigma1 fades with the sliding speed (lugre.h).
 */
 #include "gear.h"
 #include "lugre.h"
@@ -287,10 +288,11 @@ static void point_loads(const gear_point *g, const gear_body *b, const double z[
 
     /* Friction per unit normal load, then N from the tip's axial balance. */
     double speed = sqrt(vr[0] * vr[0] + vr[1] * vr[1]);
-    dz[0] = lugre_bristle_rate2(&g->along, vr[0], g->combined ? speed : fabs(vr[0]), z[0]);
-    dz[1] = lugre_bristle_rate2(&g->across, vr[1], g->combined ? speed : fabs(vr[1]), z[1]);
-    double f[2] = { lugre_friction(&g->along, vr[0], z[0], dz[0]),
-                    lugre_friction(&g->across, vr[1], z[1], dz[1]) };
+    double sp0 = g->combined ? speed : fabs(vr[0]), sp1 = g->combined ? speed : fabs(vr[1]);
+    dz[0] = lugre_bristle_rate2(&g->along, vr[0], sp0, z[0]);
+    dz[1] = lugre_bristle_rate2(&g->across, vr[1], sp1, z[1]);
+    double f[2] = { lugre_friction2(&g->along, vr[0], sp0, z[0], dz[0]),
+                    lugre_friction2(&g->across, vr[1], sp1, z[1], dz[1]) };
     double zbx = m[2][0] * hx[0] + m[2][1] * hx[1], zby = m[2][0] * hy[0] + m[2][1] * hy[1];
     double d = cz - f[0] * zbx - f[1] * zby;
     if (d < GEAR_MIN_COS_TILT * cz) d = GEAR_MIN_COS_TILT * cz;

@@ -25,9 +25,15 @@ double lugre_bristle_rate(const lugre_params *p, double vr, double z)
     return lugre_bristle_rate2(p, vr, fabs(vr), z);
 }
 
+double lugre_friction2(const lugre_params *p, double vr, double speed, double z, double dz)
+{
+    double u = speed / p->v_s, s1 = dz == 0 ? 0 : p->sigma1 * exp(-u * u);
+    return -(p->sigma0 * z + s1 * dz + p->sigma2 * vr);
+}
+
 double lugre_friction(const lugre_params *p, double vr, double z, double dz)
 {
-    return -(p->sigma0 * z + p->sigma1 * dz + p->sigma2 * vr);
+    return lugre_friction2(p, vr, fabs(vr), z, dz);
 }
 
 /* Each key with its field and its lower bound; strict means value > low. */

@@ -4,9 +4,14 @@
 ** Canudas-de-Wit, Olsson, Astrom, Lischinsky 1995, forces per unit normal
 ** load N:
 **   dz/dt = vr - sigma0 |vr| z / g(vr)
-**   F / N = -(sigma0 z + sigma1 dz/dt + sigma2 vr)
+**   F / N = -(sigma0 z + sigma1(vr) dz/dt + sigma2 vr)
 **   g(vr) = mu_c + (mu_s - mu_c) exp(-|vr / v_s|^alpha)
 ** vr is the velocity of the patch over the ground, z the bristle deflection.
+** The bristle damping fades with speed, sigma1 exp(-(|vr| / v_s)^2) (Olsson,
+** Astrom, Canudas de Wit, Gafvert, Lischinsky 1998): it damps the stuck
+** bristle as before, but a patch that touches down sliding no longer gets a
+** sigma1 |vr| N spike (and the law stays dissipative). Steady states do not
+** depend on sigma1.
 ** At vr = 0 the bristle holds (dz/dt = 0) whatever its load; while sliding
 ** the bristle is stiff, time constant g / (sigma0 |vr|): integrate with BDF.
 */
@@ -29,6 +34,9 @@ double lugre_bristle_rate2(const lugre_params *p, double vr, double speed, doubl
 
 /* Friction per unit normal load, given the bristle state and its rate. */
 double lugre_friction(const lugre_params *p, double vr, double z, double dz);
+
+/* The same with the sliding speed given apart (see lugre_bristle_rate2). */
+double lugre_friction2(const lugre_params *p, double vr, double speed, double z, double dz);
 
 /* Sets one parameter by its key ("sigma0", "sigma1", "sigma2", "mu_c",
 ** "mu_s", "v_s", "alpha"): 0, -1 for an unknown key, -2 out of range. */

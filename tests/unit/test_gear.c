@@ -534,6 +534,38 @@ static void test_combined_slip(const rig *base)
     CHECK(bad == -2, "combined 2 is out of range");
 }
 
+/* Touching down while sliding forward at 3 m/s, nose 3 deg up: the bristles
+** load from zero to the sliding friction without a spike, |f| <= mu_s +
+** sigma2 v per unit load (the plain LuGre's sigma1 dz/dt alone would give
+** sigma1 v = 30 at the first touch), and the normal load stays finite. */
+static void test_sliding_touchdown(const rig *r)
+{
+    double x0[RIG_NX + 8] = { 0 }, th = 3 * M_PI / 180;
+    const lugre_params *p = &r->gear[0].along;
+    x0[4] = th;
+    x0[2] = r->ground_z - (Z_SKID * cos(th) - X_REAR * sin(th)) - 0.01;   /* rear tips 1 cm up */
+    x0[6] = 3.0 * cos(th);
+    x0[8] = 3.0 * sin(th) + 0.5;   /* earth: 3 m/s forward, 0.5 m/s down */
+    rig_solver s;
+    int fail = rig_solver_init(&s, (rig *)r, x0, 1e-8, 1e-11);
+    double worst = 0, nmax = 0;
+    for (int k = 1; !fail && k <= 600; k++) {
+        fail = rig_solver_step(&s, k * 5e-4);
+        double dx[RIG_NX + 8];
+        gear_contact_out out[4];
+        rig_rhs(r, k * 5e-4, rig_state(&s), dx, out);
+        for (int i = 0; i < 4; i++) {
+            if (out[i].normal < 1.0) continue;
+            worst = fmax(worst, hypot(out[i].friction[0], out[i].friction[1]) / out[i].normal);
+            nmax = fmax(nmax, out[i].normal);
+        }
+    }
+    CHECK(!fail, "sliding touchdown: CVODE integrates 0.3 s");
+    CHECK(worst <= p->mu_s + p->sigma2 * 3.0, "sliding touchdown: |f| peaks at %.3f per unit load", worst);
+    CHECK(nmax < 3 * r->mass * RIG_G, "sliding touchdown: peak normal load %.0f N", nmax);
+    rig_solver_free(&s);
+}
+
 /* Airborne: no load, bristles relax at 1/relax_time; touching with no
 ** load (rebounding) or held at vr = 0 gives finite, well-defined rates. */
 static void test_airborne(const rig *r)
@@ -601,6 +633,7 @@ int main(void)
     test_pivot_loads(&r);
     test_heading(&r);
     test_combined_slip(&r);
+    test_sliding_touchdown(&r);
     test_airborne(&r);
     return CHECK_DONE();
 }

@@ -102,13 +102,13 @@ static void test_slide(void)
     CHECK(y[1] > 1.0, "slide: breaks away and accelerates (v %.2f m/s)", y[1]);
     CHECK_NEAR(f, b.p.mu_c + b.p.sigma2 * y[1], 1e-6,
                "slide: friction -> (mu_c + sigma2 v) N, mu_c %.2f", b.p.mu_c);
-    /* v(t) by hand once g = mu_c: m dv/dt = F - (mu_c + sigma2 v) N. */
-    double a0 = (b.force - b.p.mu_c * n) / b.mass, kv = b.p.sigma2 * G;
-    CHECK(y[1] < a0 / kv * (1 - exp(-kv * t)), "slide: slower than the pure-Coulomb bound");
-    /* The breakaway costs the Stribeck hump, g (mu_s - mu_c) (v_s / a0) sqrt(pi) / 2
-    ** = 1.5 cm/s, plus the bristle loading: a few cm/s in all. */
-    CHECK(y[1] > a0 / kv * (1 - exp(-kv * t)) - 0.1,
-          "slide: the breakaway costs %.3f m/s (< 0.1)", a0 / kv * (1 - exp(-kv * t)) - y[1]);
+    /* Sliding well past v_s, m dv/dt = F - (mu_c + sigma2 v) N: from v(0.5 s),
+    ** v(1 s) = v_inf + (v(0.5) - v_inf) exp(-kv 0.5), v_inf = a0 / kv. */
+    double a0 = (b.force - b.p.mu_c * n) / b.mass, kv = b.p.sigma2 * G, yh[3] = { 0 };
+    int rc = run(&b, 0.5, yh, 3);
+    CHECK(rc == 0 && yh[1] > 1.0, "slide: sliding fast at 0.5 s (%.3f m/s)", yh[1]);
+    double want = a0 / kv + (yh[1] - a0 / kv) * exp(-kv * (t - 0.5));
+    CHECK_NEAR(y[1], want, 1e-6, "slide: v(1 s) = %.5f m/s by the Coulomb + viscous law", want);
 }
 
 static void test_stribeck(void)
@@ -142,6 +142,9 @@ static void test_limits(void)
     CHECK_NEAR(lugre_stribeck(&p, 100), p.mu_c, 1e-12, "g(large) = mu_c");
     CHECK_NEAR(lugre_stribeck(&p, p.v_s), p.mu_c + (p.mu_s - p.mu_c) / M_E, 1e-12,
                "g(v_s) = mu_c + (mu_s - mu_c) / e");
+    CHECK_NEAR(lugre_friction(&p, p.v_s, 0, 1.0), -(p.sigma1 / M_E + p.sigma2 * p.v_s), 1e-12,
+               "bristle damping fades: sigma1 / e at v_s");
+    CHECK_NEAR(lugre_friction(&p, 0, 0, 1.0), -p.sigma1, 1e-12, "full bristle damping at rest");
     CHECK(lugre_set(&p, "sigma0", 0) == -2 && lugre_set(&p, "mu_s", -1) == -2,
           "set: non-positive sigma0, negative mu_s rejected");
     CHECK(lugre_set(&p, "kappa", 1) == -1, "set: unknown key");
