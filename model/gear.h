@@ -54,7 +54,7 @@ typedef struct {
     int in_contact;       /* 1 if the point touches the ground */
 } gear_contact_out;
 
-/* struct gear_point is completed by gear.c's author below this line. */
+/* The contact point: geometry, strut law and friction (gear.c lists the keys). */
 
 /* Strut laws (the value of the key "law"). */
 enum gear_strut_law {
@@ -77,7 +77,7 @@ typedef struct {
     double p0;               /* gas pressure at full extension [Pa] */
     double area;             /* piston area [m^2] */
     double v0;               /* gas volume at full extension [m^3] */
-    double n;                /* polytropic exponent (1.1 .. 1.4) */
+    double n;                /* polytropic exponent (1.0 .. 1.4; 1.1 .. 1.4 typical) */
     double c_comp;           /* orifice coefficient in compression [N s^2/m^2] */
     double c_rebound;        /* orifice coefficient in rebound [N s^2/m^2] */
     double tyre_k;           /* tyre stiffness [N/m] */
@@ -114,7 +114,8 @@ const char *gear_check(const gear_point *g);
 ** mu_s / sigma0 (3 mm for the skid defaults): give them an absolute tolerance
 ** near 1e-7 m. A sliding bristle is stiff (time constant g / (sigma0 |vr|),
 ** 3 ms at 1 m/s), so use BDF with a Jacobian (CVODE's difference quotient
-** is fine). Start at rest on the ground with zero bristles. */
+** is fine). Held at rest the bristles carry the friction, z = -F / (sigma0 N):
+** a trim on the ground solves for them with the rest (zero if no side load). */
 void gear_loads(const gear_point *g, int n, const gear_body *b, const double *bristle,
                 double force_b[3], double moment_b[3], double *dbristle,
                 gear_contact_out *out);
