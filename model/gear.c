@@ -22,20 +22,33 @@
 **   oleo.c_comp          orifice coefficient compressing [N s^2/m^2], >= 0
 **   oleo.c_rebound       orifice coefficient extending [N s^2/m^2], >= 0
 **   oleo.tyre_k          tyre stiffness in series [N/m], > 0
+**   oleo.c_lin           linear damping on the compression rate [N s/m], >= 0
 **   along.KEY, across.KEY  LuGre parameters (KEY sigma0 [1/m], sigma1 [s/m],
 **                        sigma2 [s/m], mu_c, mu_s, v_s [m/s], alpha)
 **   relax_time           airborne bristle relaxation time constant [s], > 0
+**   combined             1: combined slip (default; a sliding skid), 0: each
+**                        direction on its own (a wheel rolling along while
+**                        gripping across)
+**
+** Combined slip: with combined = 1 both bristle laws use the patch's sliding
+** speed |v| (the magnitude in the ground plane) in place of their own |vr|:
+** dz_i/dt = v_i - sigma0_i |v| z_i / g_i(|v|), so steady sliding gives
+** friction g_i(|v|) v_i / |v| (a circle when the directions are alike): a skid
+** sliding forward offers little side grip. With combined = 0 the directions
+** are independent (a wheel: rolling along, gripping across), and the friction
+** vector may reach sqrt 2 times mu N when both slide.
 **
 ** Simplifications (named for the README):
-**   - independent LuGre laws along and across (no combined-slip coupling of the
-**     two bristles, no tyre relaxation-length or aligning moment);
+**   - lumped LuGre, no distributed brush, no tyre relaxation length or
+**     aligning moment, no wheel spin state;
 **   - the strut is rigid except along its axis; the normal load N follows
 **     from the axial equilibrium of the massless tip, N (cos tilt - f . z_h) =
 **     F_strut, with f the friction per unit load;
 **   - flat ground plane, no ground elasticity, no skid-tube bending;
 **   - oleo and tyre split the load quasi-statically on the gas spring; the
 **     orifice rate is the compression rate times that split;
-**   - airborne bristles relax exponentially to zero (no friction, no memory).
+**   - airborne bristles relax exponentially to zero (no friction, no memory);
+**   - the bristle damping sigma1 fades with the sliding speed (lugre.h).
 */
 #include "gear.h"
 #include "lugre.h"
@@ -67,37 +80,42 @@ void gear_point_init(gear_point *g, const char *name)
     g->oleo.c_comp = 5e3;
     g->oleo.c_rebound = 15e3;
     g->oleo.tyre_k = 300e3;
+    g->oleo.c_lin = 1500;   /* damping ratio ~0.06 on the tyre under 550 kg */
     /* Skid on concrete: bristle dynamics of the vehicle-tyre set (sigma0 181,
     ** sigma1 10, sigma2 0.02, v_s 0.035), coefficients mu 0.45 / 0.55, alpha 2. */
     lugre_params skid = { 181.0, 10.0, 0.02, 0.45, 0.55, 0.035, 2.0 };
     g->along = skid;
     g->across = skid;
     g->relax_time = 0.02;
+    g->combined = 1;
 }
 
-/* A key that sets one double of the point, with its range. */
+/* A key that sets one double of the point, with its range and the message
+** gear_check gives when the field is out of it. */
 typedef struct {
     const char *key;
     size_t offset;
     double low, high;
     int strict;   /* value must exceed low */
+    const char *problem;
 } gear_key;
 
-#define GK(name, field, lo, hi, st) { name, offsetof(gear_point, field), lo, hi, st }
+#define GK(name, field, lo, hi, st, msg) { name, offsetof(gear_point, field), lo, hi, st, msg }
 static const gear_key gear_keys[] = {
-    GK("x", pos_b[0], -50, 50, 0),
-    GK("y", pos_b[1], -50, 50, 0),
-    GK("z", pos_b[2], -50, 50, 0),
-    GK("spring.k", spring.k, 0, 1e9, 1),
-    GK("spring.c", spring.c, 0, 1e8, 0),
-    GK("oleo.p0", oleo.p0, 0, 1e9, 1),
-    GK("oleo.area", oleo.area, 0, 1, 1),
-    GK("oleo.v0", oleo.v0, 0, 10, 1),
-    GK("oleo.n", oleo.n, 1.0, 1.4, 0),
-    GK("oleo.c_comp", oleo.c_comp, 0, 1e8, 0),
-    GK("oleo.c_rebound", oleo.c_rebound, 0, 1e8, 0),
-    GK("oleo.tyre_k", oleo.tyre_k, 0, 1e10, 1),
-    GK("relax_time", relax_time, 0, 10, 1),
+    GK("x", pos_b[0], -50, 50, 0, "x out of range (|x| <= 50 m)"),
+    GK("y", pos_b[1], -50, 50, 0, "y out of range (|y| <= 50 m)"),
+    GK("z", pos_b[2], -50, 50, 0, "z out of range (|z| <= 50 m)"),
+    GK("spring.k", spring.k, 0, 1e9, 1, "spring.k must be in (0, 1e9] N/m"),
+    GK("spring.c", spring.c, 0, 1e8, 0, "spring.c must be in [0, 1e8] N s/m"),
+    GK("oleo.p0", oleo.p0, 0, 1e9, 1, "oleo.p0 must be in (0, 1e9] Pa"),
+    GK("oleo.area", oleo.area, 0, 1, 1, "oleo.area must be in (0, 1] m^2"),
+    GK("oleo.v0", oleo.v0, 0, 10, 1, "oleo.v0 must be in (0, 10] m^3"),
+    GK("oleo.n", oleo.n, 1.0, 1.4, 0, "oleo.n must be in [1.0, 1.4]"),
+    GK("oleo.c_comp", oleo.c_comp, 0, 1e8, 0, "oleo.c_comp must be in [0, 1e8] N s^2/m^2"),
+    GK("oleo.c_rebound", oleo.c_rebound, 0, 1e8, 0, "oleo.c_rebound must be in [0, 1e8] N s^2/m^2"),
+    GK("oleo.tyre_k", oleo.tyre_k, 0, 1e10, 1, "oleo.tyre_k must be in (0, 1e10] N/m"),
+    GK("oleo.c_lin", oleo.c_lin, 0, 1e8, 0, "oleo.c_lin must be in [0, 1e8] N s/m"),
+    GK("relax_time", relax_time, 0, 10, 1, "relax_time must be in (0, 10] s"),
 };
 #undef GK
 
@@ -111,6 +129,11 @@ int gear_set_param(gear_point *g, const char *key, double value)
     if (strcmp(key, "law") == 0) {
         if (value != GEAR_STRUT_SPRING && value != GEAR_STRUT_OLEO) return -2;
         g->law = (int)value;
+        return 0;
+    }
+    if (strcmp(key, "combined") == 0) {
+        if (value != 0 && value != 1) return -2;
+        g->combined = (int)value;
         return 0;
     }
     if (strncmp(key, "along.", 6) == 0) return lugre_set(&g->along, key + 6, value);
@@ -129,21 +152,14 @@ const char *gear_check(const gear_point *g)
 {
     static const char *const along[] = LUGRE_PROBLEMS("along");
     static const char *const across[] = LUGRE_PROBLEMS("across");
-    static const char *const range[] = {
-        "x out of range (|x| <= 50 m)", "y out of range (|y| <= 50 m)",
-        "z out of range (|z| <= 50 m)", "spring.k must be > 0",
-        "spring.c must be >= 0", "oleo.p0 must be > 0", "oleo.area must be in (0, 1] m^2",
-        "oleo.v0 must be in (0, 10] m^3", "oleo.n must be in 1.0 .. 1.4",
-        "oleo.c_comp must be >= 0", "oleo.c_rebound must be >= 0",
-        "oleo.tyre_k must be > 0", "relax_time must be in (0, 10] s",
-    };
     int bad;
     if (g->name[0] == '\0') return "the contact point has no name";
     if (g->law != GEAR_STRUT_SPRING && g->law != GEAR_STRUT_OLEO)
         return "law must be 0 (spring) or 1 (oleo)";
+    if (g->combined != 0 && g->combined != 1) return "combined must be 0 or 1";
     for (size_t i = 0; i < sizeof gear_keys / sizeof gear_keys[0]; i++) {
         const gear_key *k = &gear_keys[i];
-        if (!in_range(k, *(const double *)((const char *)g + k->offset))) return range[i];
+        if (!in_range(k, *(const double *)((const char *)g + k->offset))) return k->problem;
     }
     if ((bad = lugre_check(&g->along)) != 0) return along[bad - 1];
     if ((bad = lugre_check(&g->across)) != 0) return across[bad - 1];
@@ -184,15 +200,15 @@ static double oleo_stroke(const gear_oleo *o, double s)
 
 static double oleo_force(const gear_oleo *o, double s, double sdot)
 {
-    double so = oleo_stroke(o, s);
+    double so = oleo_stroke(o, s), f = o->c_lin * sdot;
     if (so <= 0) {
-        double f = o->tyre_k * s;
-        return f > 0 ? f : 0;
+        f += o->tyre_k * s;
+    } else {
+        double fgas = gas_force(o, so);
+        double kgas = o->n * o->area * fgas / (o->v0 - o->area * so);
+        double vo = sdot * o->tyre_k / (o->tyre_k + kgas);   /* quasi-static split */
+        f += fgas + (vo > 0 ? o->c_comp : o->c_rebound) * vo * fabs(vo);
     }
-    double fgas = gas_force(o, so);
-    double kgas = o->n * o->area * fgas / (o->v0 - o->area * so);
-    double vo = sdot * o->tyre_k / (o->tyre_k + kgas);   /* quasi-static split */
-    double f = fgas + (vo > 0 ? o->c_comp : o->c_rebound) * vo * fabs(vo);
     return f > 0 ? f : 0;
 }
 
@@ -225,8 +241,8 @@ static void earth_to_body(const double m[3][3], const double ve[3], double vb[3]
 /* Heading axes in the ground plane: body x projected, and 90 deg right of it. */
 static void heading_axes(const double m[3][3], double hx[2], double hy[2])
 {
-    double a = m[0][0], b = m[0][1], len = hypot(a, b);
-    if (len < 1e-9) { a = -m[1][1]; b = m[1][0]; len = hypot(a, b); }   /* nose vertical */
+    double a = m[0][0], b = m[0][1], len = sqrt(a * a + b * b);
+    if (len < 1e-9) { a = -m[1][1]; b = m[1][0]; len = sqrt(a * a + b * b); }   /* nose vertical */
     hx[0] = a / len; hx[1] = b / len;
     hy[0] = -hx[1]; hy[1] = hx[0];
 }
@@ -271,10 +287,12 @@ static void point_loads(const gear_point *g, const gear_body *b, const double z[
     double vr[2] = { vt_e[0] * hx[0] + vt_e[1] * hx[1], vt_e[0] * hy[0] + vt_e[1] * hy[1] };
 
     /* Friction per unit normal load, then N from the tip's axial balance. */
-    dz[0] = lugre_bristle_rate(&g->along, vr[0], z[0]);
-    dz[1] = lugre_bristle_rate(&g->across, vr[1], z[1]);
-    double f[2] = { lugre_friction(&g->along, vr[0], z[0], dz[0]),
-                    lugre_friction(&g->across, vr[1], z[1], dz[1]) };
+    double speed = sqrt(vr[0] * vr[0] + vr[1] * vr[1]);
+    double sp0 = g->combined ? speed : fabs(vr[0]), sp1 = g->combined ? speed : fabs(vr[1]);
+    dz[0] = lugre_bristle_rate2(&g->along, vr[0], sp0, z[0]);
+    dz[1] = lugre_bristle_rate2(&g->across, vr[1], sp1, z[1]);
+    double f[2] = { lugre_friction2(&g->along, vr[0], sp0, z[0], dz[0]),
+                    lugre_friction2(&g->across, vr[1], sp1, z[1], dz[1]) };
     double zbx = m[2][0] * hx[0] + m[2][1] * hx[1], zby = m[2][0] * hy[0] + m[2][1] * hy[1];
     double d = cz - f[0] * zbx - f[1] * zby;
     if (d < GEAR_MIN_COS_TILT * cz) d = GEAR_MIN_COS_TILT * cz;

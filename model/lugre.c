@@ -9,17 +9,31 @@
 
 double lugre_stribeck(const lugre_params *p, double vr)
 {
-    return p->mu_c + (p->mu_s - p->mu_c) * exp(-pow(fabs(vr / p->v_s), p->alpha));
+    double u = fabs(vr / p->v_s);
+    double e = p->alpha == 2 ? u * u : p->alpha == 1 ? u : pow(u, p->alpha);   /* pow is slow */
+    return p->mu_c + (p->mu_s - p->mu_c) * exp(-e);
+}
+
+double lugre_bristle_rate2(const lugre_params *p, double vr, double speed, double z)
+{
+    if (speed == 0) return 0;   /* held: the bristle keeps its deflection */
+    return vr - p->sigma0 * speed * z / lugre_stribeck(p, speed);
 }
 
 double lugre_bristle_rate(const lugre_params *p, double vr, double z)
 {
-    return vr - p->sigma0 * fabs(vr) * z / lugre_stribeck(p, vr);
+    return lugre_bristle_rate2(p, vr, fabs(vr), z);
+}
+
+double lugre_friction2(const lugre_params *p, double vr, double speed, double z, double dz)
+{
+    double u = speed / p->v_s, s1 = dz == 0 ? 0 : p->sigma1 * exp(-u * u);
+    return -(p->sigma0 * z + s1 * dz + p->sigma2 * vr);
 }
 
 double lugre_friction(const lugre_params *p, double vr, double z, double dz)
 {
-    return -(p->sigma0 * z + p->sigma1 * dz + p->sigma2 * vr);
+    return lugre_friction2(p, vr, fabs(vr), z, dz);
 }
 
 /* Each key with its field and its lower bound; strict means value > low. */
