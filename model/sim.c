@@ -16,6 +16,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#define SIM_FAR_FUTURE 1e30
+
 struct sim {
     heli *h;
     sim_options opt;
@@ -29,6 +31,7 @@ struct sim {
     double limits[SIM_ROOT_N];
     long resets;
     sim_stats acc;   /* counts of the runs before the last CVodeReInit */
+    double tstop;    /* the stop time set, NAN after a (re)start */
     char msg[256];
 };
 
@@ -166,6 +169,7 @@ int sim_reset(sim *s, double t0, const double *y0)
 {
     memcpy(N_VGetArrayPointer(s->y), y0, s->h->n * sizeof y0[0]);
     s->t = t0;
+    s->tstop = NAN;
     s->msg[0] = '\0';
     int flag;
     if (!s->initialised) {
@@ -203,9 +207,11 @@ int sim_advance(sim *s, double tout, double *t, int *root)
     if (!s->initialised) { snprintf(s->msg, sizeof s->msg, "sim: not started (sim_reset)"); return -1; }
     while (s->t < tout) {
         double brk = s->h->schedule ? schedule_next_break(s->h->schedule, s->t) : INFINITY;
-        double target = brk < tout ? brk : tout;
-        CVodeSetStopTime(s->cvode, target);
-        double tret;
+        /* Never step past a breakpoint (land on it exactly); outputs before
+        ** it are interpolated. 6.4 cannot clear a stop time: a far one does. */
+        double stop = isfinite(brk) ? brk : SIM_FAR_FUTURE;
+        if (stop != s->tstop) { CVodeSetStopTime(s->cvode, stop); s->tstop = stop; }
+        double target = brk < tout ? brk : tout, tret;
         int flag = CVode(s->cvode, target, s->y, &tret, CV_NORMAL);
         s->t = tret;
         if (flag == CV_ROOT_RETURN) {
@@ -217,7 +223,7 @@ int sim_advance(sim *s, double tout, double *t, int *root)
             return 1;
         }
         if (flag < 0) { *t = tret; return failed(s, "CVode", flag); }
-        if (tret >= brk && brk < tout + 1e-12) {
+        if (flag == CV_TSTOP_RETURN || tret >= brk) {
             /* A control breakpoint: restart the BDF history there. */
             if (sim_reset(s, tret, N_VGetArrayPointer(s->y))) { *t = tret; return -1; }
         }

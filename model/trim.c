@@ -16,8 +16,8 @@
 #include <string.h>
 
 /* Unknowns and residuals by name. */
-enum { V_COLL, V_LON, V_LAT, V_PED, V_Z, V_THETA, V_PHI, V_NUM, V_NUT, V_BR };
-enum { R_ACC = 0, R_NUM = 6, R_NUT = 7, R_BR = 8 };
+enum { V_COLL, V_LON, V_LAT, V_PED, V_Z, V_THETA, V_PHI, V_NUM, V_NUT, V_DX, V_DY, V_BR };
+enum { R_ACC = 0, R_NUM = 6, R_NUT = 7, R_LROT = 8, R_MROT = 9, R_BR = 10 };
 #define TRIM_MAX (V_BR + GEAR_MAX_POINTS)
 
 typedef struct {
@@ -40,7 +40,7 @@ static double var_scale(int v)
     case V_Z: return 0.05;
     case V_THETA: case V_PHI: return 0.05;
     case V_NUM: case V_NUT: return 5.0;
-    default: return 0.003;   /* bristles [m] */
+    default: return 0.003;   /* bristle deflections [m] */
     }
 }
 
@@ -48,7 +48,8 @@ static double res_scale(int r)
 {
     if (r < 3) return 1.0;          /* m/s^2 */
     if (r < 6) return 0.2;          /* rad/s^2 */
-    if (r < R_BR) return 1.0;       /* inflow m/s */
+    if (r < R_LROT) return 1.0;     /* inflow m/s */
+    if (r < R_BR) return 1000.0;    /* rotor moments N m */
     return 0.1;                     /* bristle rate m/s */
 }
 
@@ -66,6 +67,10 @@ static void build_state(trim_ctx *c, const double *u, double *y)
         case V_PHI: y[RB_PHI] = u[i]; break;
         case V_NUM: y[HELI_NU_MAIN] = u[i]; break;
         case V_NUT: y[HELI_NU_TAIL] = u[i]; break;
+        case V_DX: case V_DY:
+            /* The same bristle deflection at every contact: a rigid shift. */
+            for (int g = 0; g < h->veh->ngear; g++) y[h->i_gear + 2 * g + (v - V_DX)] = u[i];
+            break;
         default: y[h->i_gear + 2 * (v - V_BR)] = u[i]; break;
         }
     }
@@ -88,7 +93,7 @@ static void periodic_average(trim_ctx *c, double *y, double *avg_res)
     double om = h->rotor_speed * v->main.omega, dt = 2 * M_PI / (om * spr);
     double dy[HELI_MAX_STATES], yt[HELI_MAX_STATES], k[4][2 * ROTOR_MAX_BLADES];
     double sum[HELI_MAX_STATES] = { 0 }, thrust = 0, power = 0, tthrust = 0, tpower = 0;
-    double b0 = 0, b1c = 0, b1s = 0, normal = 0, vh = 0, nu_gap[2] = { 0, 0 };
+    double b0 = 0, b1c = 0, b1s = 0, normal = 0, vh = 0, nu_gap[2] = { 0, 0 }, mrot[2] = { 0, 0 };
     heli_out o;
     memcpy(y + HELI_FLAP, c->flap_start, nf * sizeof y[0]);
     h->azimuth0 = 0;
@@ -105,6 +110,7 @@ static void periodic_average(trim_ctx *c, double *y, double *avg_res)
             nu_gap[0] += o.inflow_main.nu_ss - y[HELI_NU_MAIN];
             nu_gap[1] += o.inflow_tail.nu_ss - y[HELI_NU_TAIL];
             for (int g = 0; g < v->ngear; g++) normal += o.contact[g].normal;
+            for (int a = 0; a < 2; a++) mrot[a] += o.main.moment_b[a] + o.tail.moment_b[a];
         }
         /* RK4 on the flap states only. */
         memcpy(k[0], dy + HELI_FLAP, nf * sizeof dy[0]);
@@ -126,6 +132,7 @@ static void periodic_average(trim_ctx *c, double *y, double *avg_res)
         else if (r < 6) val = sum[RB_P + r - 3];
         else if (r == R_NUM) val = nu_gap[0] / spr;
         else if (r == R_NUT) val = nu_gap[1] / spr;
+        else if (r == R_LROT || r == R_MROT) val = mrot[r - R_LROT] / spr;
         else val = sum[h->i_gear + 2 * (r - R_BR)];
         avg_res[i] = val / res_scale(r);
     }
@@ -202,17 +209,23 @@ static int setup(trim_ctx *c, double *guess, char *err, size_t errlen)
     c->var[k] = V_PHI; guess[k++] = 0;
     c->var[k] = V_NUM; guess[k++] = c->base[HELI_NU_MAIN];
     c->var[k] = V_NUT; guess[k++] = 0.5 * c->base[HELI_NU_MAIN];
-    int taxi = s->kind == TRIM_GROUND && s->taxi_speed != 0;
-    if (taxi)
+    int ground = s->kind == TRIM_GROUND, taxi = ground && s->taxi_speed != 0;
+    if (taxi) {
         for (int g = 0; g < v->ngear; g++) {
             const lugre_params *p = &v->gear[g].along;
             c->var[k] = V_BR + g;
             guess[k++] = (s->taxi_speed > 0 ? 1 : -1) * p->mu_c / p->sigma0;
         }
+    } else if (ground) {
+        c->var[k] = V_DX; guess[k++] = 0;
+    }
+    if (ground) { c->var[k] = V_DY; guess[k++] = 0; }
     c->nvar = k;
     for (int r = 0; r < 6; r++) c->res[c->nres++] = R_ACC + r;
     c->res[c->nres++] = R_NUM;
     c->res[c->nres++] = R_NUT;
+    if (ground) c->res[c->nres++] = R_LROT;
+    if (ground && !taxi) c->res[c->nres++] = R_MROT;
     if (taxi) for (int g = 0; g < v->ngear; g++) c->res[c->nres++] = R_BR + g;
     if (c->nres != c->nvar) { snprintf(err, errlen, "trim: internal: %d unknowns, %d residuals", c->nvar, c->nres); return -1; }
     return 0;
@@ -247,6 +260,12 @@ int heli_trim(heli *h, const trim_setup *s, trim_result *r, char *err, size_t er
         periodic_average(&c, y, tmp);
         c.s = s;
         memcpy(c.flap_start, y + HELI_FLAP, 2 * h->veh->main.nblades * sizeof y[0]);
+        double w = h->veh->mass * h->env.g;
+        if (s->kind == TRIM_GROUND && c.avg.thrust > w) {
+            snprintf(err, errlen, "trim: at collective %.1f %% the rotor lifts the vehicle off its gear (thrust %.0f N, weight %.0f N)",
+                     s->collective, c.avg.thrust, w);
+            return -1;
+        }
     }
 
     SUNContext ctx = NULL;
@@ -266,7 +285,7 @@ int heli_trim(heli *h, const trim_setup *s, trim_result *r, char *err, size_t er
     N_VConst(1.0, fs);
     if (KINInit(kin, residual_fn, u) || KINSetUserData(kin, &c) || KINSetLinearSolver(kin, LS, J)
         || KINSetFuncNormTol(kin, 1e-7) || KINSetScaledStepTol(kin, 1e-12)
-        || KINSetMaxSetupCalls(kin, 1) || KINSetNumMaxIters(kin, 60)
+        || KINSetMaxSetupCalls(kin, 1) || KINSetNumMaxIters(kin, 40)
         || KINSetErrHandlerFn(kin, silent_handler, NULL)) {
         snprintf(err, errlen, "trim: KINSOL setup failed");
         goto done;
@@ -288,6 +307,11 @@ int heli_trim(heli *h, const trim_setup *s, trim_result *r, char *err, size_t er
         snprintf(err, errlen, "trim: no trim found (%s, residual %.3g after %ld iterations)",
                  name ? name : "stopped short of a solution", worst, iters);
         free(name);
+        goto done;
+    }
+    if (s->kind == TRIM_GROUND && !(c.avg.gear_normal > 0.01 * h->veh->mass * h->env.g)) {
+        snprintf(err, errlen, "trim: at collective %.1f %% the vehicle does not rest on its gear (%.0f N on the ground)",
+                 s->collective, c.avg.gear_normal);
         goto done;
     }
     *r = c.avg;

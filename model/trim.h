@@ -18,10 +18,17 @@
 **   TRIM_GROUND  on the gear at a given collective, at rest or taxiing
 **                straight ahead at taxi_speed (skids sliding). Unknowns:
 **                cyclic and pedal, CG height, pitch and roll, both inflows,
-**                and (taxiing) the along-heading bristle of each contact.
-**                The pedal and cyclic are those for which the ground carries
-**                no side force and no yaw moment (a coordinated taxi), so the
-**                trim is unique.
+**                the bristle deflections. Friction at rest is statically
+**                indeterminate; the trim makes it unique by three choices:
+**                the bristles are deflected alike at every contact (a rigid
+**                shift of the patches, no twist); the lateral cyclic holds
+**                the rotors' rolling moment about the CG at zero and, at
+**                rest, the longitudinal cyclic their pitching moment (the
+**                pilot keeps the helicopter level on its skids: the gear
+**                carries forces, not the rotor's hub moment); the pedal
+**                holds the yaw. Taxiing, the skids slide: each contact's
+**                along-heading bristle sits at its sliding equilibrium and
+**                the longitudinal cyclic balances the friction drag.
 ** The heading and the position north/east are given, not solved.
 */
 #ifndef HFDM_TRIM_H
