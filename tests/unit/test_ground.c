@@ -37,7 +37,7 @@ int main(void)
     for (int b = 0; b < v.main.nblades; b++)
         y[HELI_FLAP + 2 * b] = -v.main.first_moment * h.env.g / v.main.flap_spring;
     sim *s = sim_new(&h, NULL, err, sizeof err);
-    double t;
+    double t = 0;
     int root, rc = sim_reset(s, 0, y);
     if (rc == 0) rc = sim_advance(s, 4.0, &t, &root);
     CHECK(rc == 0, "rotor stopped: 4 s on the ground integrate (%s)", rc ? sim_error(s) : "ok");
