@@ -1,0 +1,66 @@
+/*
+** hfdm.c: entry point of the hfdm SQLite extension.
+**
+**   .load build/hfdm        (sqlite3 shell; entry point sqlite3_hfdm_init)
+**
+** Registers the functions of every ext/ file. No process-global state: what
+** a function needs per connection travels as its user data.
+*/
+#include <sqlite3ext.h>
+SQLITE_EXTENSION_INIT1
+#include <math.h>
+
+#include "hfdm_ext.h"
+
+int hfdm_register_table(sqlite3 *db, const hfdm_function *f, int n, void *user_data)
+{
+    for (int i = 0; i < n; i++) {
+        int rc = sqlite3_create_function_v2(db, f[i].name, f[i].n_arg, f[i].flags, user_data,
+                                            f[i].func, NULL, NULL, NULL);
+        if (rc != SQLITE_OK) return rc;
+    }
+    return SQLITE_OK;
+}
+
+int hfdm_arg_double(sqlite3_value *v, double *out)
+{
+    /* Numeric affinity, as SQLite's own math functions apply it: text that
+    ** looks like a number counts, other text and blobs do not. */
+    switch (sqlite3_value_numeric_type(v)) {
+    case SQLITE_INTEGER:
+    case SQLITE_FLOAT:
+        *out = sqlite3_value_double(v);
+        return isfinite(*out);
+    default:
+        return 0;
+    }
+}
+
+static void version_func(sqlite3_context *ctx, int argc, sqlite3_value **argv)
+{
+    (void)argc;
+    (void)argv;
+    sqlite3_result_text(ctx, HFDM_VERSION, -1, SQLITE_STATIC);
+}
+
+static const hfdm_function core_functions[] = {
+    {"hfdm_version", 0, HFDM_PURE, version_func},
+};
+
+#ifdef _WIN32
+__declspec(dllexport)
+#endif
+int sqlite3_hfdm_init(sqlite3 *db, char **pzErrMsg, const sqlite3_api_routines *pApi)
+{
+    static int (*const parts[])(sqlite3 *) = {
+        hfdm_register_vrs,
+        hfdm_register_units,
+    };
+    SQLITE_EXTENSION_INIT2(pApi);
+    int rc = hfdm_register_table(db, core_functions, 1, NULL);
+    for (size_t i = 0; rc == SQLITE_OK && i < sizeof parts / sizeof parts[0]; i++)
+        rc = parts[i](db);
+    if (rc != SQLITE_OK)
+        *pzErrMsg = sqlite3_mprintf("hfdm: cannot register functions: %s", sqlite3_errstr(rc));
+    return rc;
+}
