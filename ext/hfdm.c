@@ -9,6 +9,7 @@
 #include <sqlite3ext.h>
 SQLITE_EXTENSION_INIT1
 #include <math.h>
+#include <stddef.h>
 
 #include "hfdm_ext.h"
 
@@ -54,11 +55,11 @@ int sqlite3_hfdm_init(sqlite3 *db, char **pzErrMsg, const sqlite3_api_routines *
 {
     static int (*const parts[])(sqlite3 *) = {
         hfdm_register_vrs,
-        hfdm_register_units,
     };
+    const int n_parts = (int)(sizeof parts / sizeof parts[0]);
     SQLITE_EXTENSION_INIT2(pApi);
     int rc = hfdm_register_table(db, core_functions, 1, NULL);
-    for (size_t i = 0; rc == SQLITE_OK && i < sizeof parts / sizeof parts[0]; i++)
+    for (int i = 0; rc == SQLITE_OK && i < n_parts; i++)
         rc = parts[i](db);
     if (rc != SQLITE_OK)
         *pzErrMsg = sqlite3_mprintf("hfdm: cannot register functions: %s", sqlite3_errstr(rc));

@@ -23,11 +23,13 @@
 #define VRS_INFLOW_N 0.85 /* total inflow z + v at N, axial */
 #define VRS_INFLOW_X 1.25 /* total inflow z + v at X, axial */
 
-/* Momentum theory v^2 (x^2 + (z + v)^2) = 1: the normal working state (the
-** root with z + v > 0, which exists everywhere) and the windmill-brake state
-** (the smallest positive root; NAN where it does not exist). */
-double vrs_momentum_climb(double x, double z);
-double vrs_momentum_windmill(double x, double z);
+/* Momentum theory v^2 (x^2 + (z + v)^2) = 1 has one or three positive roots.
+** The climb branch is the largest (normal working state, z + v > 0 where it
+** exists), the windmill-brake branch the smallest; where the root is unique
+** (z >= 0, or x >= 0.62) they are the same. Both return dv/dz in *dvdz if it
+** is not NULL. */
+double vrs_momentum_climb(double x, double z, double *dvdz);
+double vrs_momentum_windmill(double x, double z, double *dvdz);
 
 /* The model, evaluated directly: baseline (momentum theory with its gap
 ** filled, no instability) and the increment that creates the band.
