@@ -8,9 +8,6 @@
 
 /* Below this vh [m/s] the rotor carries no thrust to speak of: nu_ss = 0. */
 #define INFLOW_VH_MIN 1e-3
-/* Normalised speeds beyond this are momentum theory far from the VRS region;
-** capping keeps the model's look-up inside its table. */
-#define INFLOW_XZ_MAX 20.0
 
 void inflow_default(inflow_params *p)
 {
@@ -32,17 +29,9 @@ void inflow_eval(const inflow_params *p, double thrust, double rho, double radiu
     out->x = out->z = 0;
     out->nu_ss = 0;
     if (vh > INFLOW_VH_MIN) {
-        double x = edge / vh, z = climb / vh, v;
-        if (x > INFLOW_XZ_MAX || fabs(z) > INFLOW_XZ_MAX) {
-            /* Far outside the model's range: its own momentum limits. */
-            v = p->kappa * (z >= 0 || x > VRS_XC ? vrs_momentum_climb(x, z)
-                                                 : vrs_momentum_windmill(x, z));
-        } else {
-            v = vrs_inflow(x, z, p->kappa, p->f);
-        }
-        out->x = x;
-        out->z = z;
-        out->nu_ss = sign * vh * v;
+        out->x = edge / vh;
+        out->z = climb / vh;
+        out->nu_ss = sign * vh * vrs_inflow(out->x, out->z, p->kappa, p->f);
     }
     double ct = tip > 0 ? fabs(thrust) / (rho * area * tip * tip) : 0;
     if (ct < p->ct_min) ct = p->ct_min;
