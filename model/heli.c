@@ -36,6 +36,25 @@ static void mat_vec(double m[3][3], const double v[3], double o[3])
     for (int i = 0; i < 3; i++) o[i] = m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2];
 }
 
+/* Zeroes the held accelerations: rotation in body axes; horizontal
+** translation by removing the earth-horizontal part of the acceleration. */
+static void freeze(const heli *h, const double *y, double dcm[3][3], double *dy)
+{
+    if (h->freeze & HELI_FREEZE_ROTATION) dy[RB_P] = dy[RB_Q] = dy[RB_R] = 0;
+    if (h->freeze & HELI_FREEZE_HORIZONTAL) {
+        /* Body-axis acceleration seen in earth axes: dv_b/dt + w x v_b. */
+        const double *v = y + RB_U, *w = y + RB_P;
+        double a_b[3] = { dy[RB_U] + w[1] * v[2] - w[2] * v[1], dy[RB_V] + w[2] * v[0] - w[0] * v[2],
+                          dy[RB_W] + w[0] * v[1] - w[1] * v[0] }, a_e[3];
+        for (int i = 0; i < 3; i++) a_e[i] = dcm[0][i] * a_b[0] + dcm[1][i] * a_b[1] + dcm[2][i] * a_b[2];
+        a_e[0] = a_e[1] = 0;
+        for (int i = 0; i < 3; i++) a_b[i] = dcm[i][2] * a_e[2];
+        dy[RB_U] = a_b[0] - (w[1] * v[2] - w[2] * v[1]);
+        dy[RB_V] = a_b[1] - (w[2] * v[0] - w[0] * v[2]);
+        dy[RB_W] = a_b[2] - (w[0] * v[1] - w[1] * v[0]);
+    }
+}
+
 void heli_rhs(const heli *h, double t, const double *y, double *dy, heli_out *out)
 {
     const struct vehicle *v = h->veh;
@@ -112,6 +131,7 @@ void heli_rhs(const heli *h, double t, const double *y, double *dy, heli_out *ou
     }
     o->load_factor = -o->force_b[2] / (v->mass * h->env.g);
     rigid_body_derivs(&h->body, y, dcm, o->force_b, o->moment_b, h->env.g, dy);
+    if (h->freeze) freeze(h, y, dcm, dy);
 }
 
 void heli_state_rest(const heli *h, const double pos_e[3], double phi, double theta,

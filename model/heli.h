@@ -25,6 +25,13 @@
 #include "vehicle.h"
 
 enum { HELI_NU_MAIN = 12, HELI_NU_TAIL = 13, HELI_FLAP = 14 };
+
+/* Degrees of freedom that can be held (a simulator's freeze, for constrained
+** tests such as a purely vertical descent): their accelerations are zeroed. */
+enum {
+    HELI_FREEZE_ROTATION = 1,     /* p, q, r held */
+    HELI_FREEZE_HORIZONTAL = 2    /* earth-horizontal velocity held */
+};
 #define HELI_MAX_STATES (HELI_FLAP + 2 * ROTOR_MAX_BLADES + 2 * GEAR_MAX_POINTS)
 
 typedef struct {
@@ -42,6 +49,7 @@ typedef struct {
     const control_schedule *schedule;
     double rotor_speed;        /* fraction of the nominal rotor speed */
     double azimuth0;           /* main rotor blade-0 azimuth at t = 0 [rad] */
+    unsigned freeze;           /* HELI_FREEZE_* bits: those degrees of freedom held */
     int n;                     /* number of states */
     int i_gear;                /* first bristle state */
 } heli;
