@@ -25,10 +25,28 @@ int heli_init(heli *h, const struct vehicle *v, char *err, size_t errlen)
     return 0;
 }
 
-void heli_controls_at(const heli *h, double t, double c[CTRL_N])
+void heli_set_pilot(heli *h, const pilot_params *p)
+{
+    h->pilot = p;
+    h->i_pilot = h->i_gear + 2 * h->veh->ngear;
+    h->n = h->i_pilot + (p ? PILOT_NSTATES : 0);
+}
+
+/* The controls, and the pilot's state derivatives into dy if not NULL. */
+static void controls(const heli *h, double t, const double *y, double c[CTRL_N], double *dy)
 {
     if (h->schedule) schedule_eval(h->schedule, t, c);
     else memcpy(c, h->controls, sizeof h->controls);
+    if (h->pilot && y) {
+        double cmd[CTRL_N];
+        memcpy(cmd, c, sizeof cmd);
+        pilot_controls(h->pilot, y, y + h->i_pilot, cmd, c, dy ? dy + h->i_pilot : NULL);
+    }
+}
+
+void heli_controls_at(const heli *h, double t, const double *y, double c[CTRL_N])
+{
+    controls(h, t, y, c, NULL);
 }
 
 static void mat_vec(double m[3][3], const double v[3], double o[3])
@@ -71,7 +89,7 @@ void heli_rhs(const heli *h, double t, const double *y, double *dy, heli_out *ou
     mat_vec(dcm, g_e, g_b);
     for (int i = 0; i < 3; i++) o->vel_air_b[i] = y[RB_U + i] - wind_b[i];
 
-    heli_controls_at(h, t, o->controls);
+    controls(h, t, y, o->controls, dy);
     o->theta0 = vehicle_control_pitch(v, CTRL_COLL, o->controls[CTRL_COLL]);
     o->theta1s = -vehicle_control_pitch(v, CTRL_LON, o->controls[CTRL_LON]);
     o->theta1c = -vehicle_control_pitch(v, CTRL_LAT, o->controls[CTRL_LAT]);

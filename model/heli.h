@@ -9,6 +9,7 @@
 **   [13]     tail rotor mean induced velocity [m/s]
 **   [14 ..]  main rotor flap: beta_k, dbeta_k/dt for each blade k [rad, rad/s]
 **   [..]     gear bristles: along and across the heading for each point [m]
+**   [..]     with a pilot (heli_set_pilot): its 3 integrator states
 ** The rotor azimuth is not a state: the rotor speed is held (an ideal
 ** governor), psi = azimuth0 + Omega t.
 */
@@ -21,6 +22,7 @@
 #include "rigidbody.h"
 #include "rotor.h"
 #include "inflow.h"
+#include "pilot.h"
 #include "schedule.h"
 #include "vehicle.h"
 
@@ -32,7 +34,7 @@ enum {
     HELI_FREEZE_ROTATION = 1,     /* p, q, r held */
     HELI_FREEZE_HORIZONTAL = 2    /* earth-horizontal velocity held */
 };
-#define HELI_MAX_STATES (HELI_FLAP + 2 * ROTOR_MAX_BLADES + 2 * GEAR_MAX_POINTS)
+#define HELI_MAX_STATES (HELI_FLAP + 2 * ROTOR_MAX_BLADES + 2 * GEAR_MAX_POINTS + PILOT_NSTATES)
 
 typedef struct {
     double wind_e[3];          /* velocity of the air, earth axes [m/s] */
@@ -47,11 +49,13 @@ typedef struct {
     heli_env env;
     double controls[CTRL_N];   /* [% of travel], used when schedule is NULL */
     const control_schedule *schedule;
+    const pilot_params *pilot; /* set by heli_set_pilot: the schedule commands attitudes */
     double rotor_speed;        /* fraction of the nominal rotor speed */
     double azimuth0;           /* main rotor blade-0 azimuth at t = 0 [rad] */
     unsigned freeze;           /* HELI_FREEZE_* bits: those degrees of freedom held */
     int n;                     /* number of states */
     int i_gear;                /* first bristle state */
+    int i_pilot;               /* first pilot state (with a pilot) */
 } heli;
 
 /* Everything a right-hand side evaluation knows, for output and tests. */
@@ -73,8 +77,13 @@ typedef struct {
 ** environment, controls at centre, collective 50 %. 0, or -1 with err. */
 int heli_init(heli *h, const struct vehicle *v, char *err, size_t errlen);
 
-/* The controls at time t [%]. */
-void heli_controls_at(const heli *h, double t, double c[CTRL_N]);
+/* Puts a pilot in (p, which must outlive h) or takes it out (NULL); adds or
+** removes its 3 states at the end of the state vector. */
+void heli_set_pilot(heli *h, const pilot_params *p);
+
+/* The controls at time t [%] (y: the state, for the pilot; may be NULL
+** without one). */
+void heli_controls_at(const heli *h, double t, const double *y, double c[CTRL_N]);
 
 /* dy = f(t, y); out may be NULL. */
 void heli_rhs(const heli *h, double t, const double *y, double *dy, heli_out *out);

@@ -44,7 +44,30 @@ static int fail(char *err, size_t errlen, const char *path, int line, const char
     return -1;
 }
 
-int schedule_parse(control_schedule *s, const char *path, char *err, size_t errlen)
+/* One control value: a number, or trim[+-d]; NULL on error, else past it. */
+static const char *parse_value(const char *p, const double *trim, int k, double *out)
+{
+    char *end;
+    while (*p == ' ' || *p == '\t') p++;
+    if (strncmp(p, "trim", 4) == 0) {
+        if (!trim) return NULL;
+        p += 4;
+        double d = 0;
+        if (*p == '+' || *p == '-') {
+            d = strtod(p, &end);
+            if (end == p + 1 || !isfinite(d)) return NULL;
+            p = end;
+        }
+        *out = trim[k] + d;
+        return p;
+    }
+    *out = strtod(p, &end);
+    if (end == p || !isfinite(*out)) return NULL;
+    return end;
+}
+
+int schedule_parse(control_schedule *s, const char *path, const double trim[4],
+                   char *err, size_t errlen)
 {
     FILE *f = fopen(path, "r");
     s->n = 0;
@@ -65,9 +88,10 @@ int schedule_parse(control_schedule *s, const char *path, char *err, size_t errl
         int step = strncmp(p, "step", 4) == 0;
         if (step) p += 4;
         for (int k = 0; k < 4 && rc == 0; k++) {
-            c[k] = strtod(p, &end);
-            if (end == p || !isfinite(c[k])) rc = fail(err, errlen, path, line, "expected t [step] coll lon lat ped");
-            p = end;
+            const char *q = parse_value(p, trim, k, &c[k]);
+            if (!q) rc = fail(err, errlen, path, line, trim ? "expected t [step] coll lon lat ped (numbers or trim[+-d])"
+                                                            : "expected t [step] coll lon lat ped");
+            else p = buf + (q - buf);
         }
         if (rc) break;
         while (*p == ' ' || *p == '\t' || *p == '\r' || *p == '\n') p++;

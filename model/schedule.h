@@ -6,7 +6,9 @@
 **
 ** Text form (schedule_parse): one point per line, "t coll lon lat ped",
 ** '#' comments; or "t step coll lon lat ped" for a step at t (a point
-** repeating the previous controls at t, then the new ones).
+** repeating the previous controls at t, then the new ones). Between points
+** the controls ramp linearly. A control may be written "trim", "trim+d" or
+** "trim-d": the trimmed position plus d.
 */
 #ifndef HFDM_SCHEDULE_H
 #define HFDM_SCHEDULE_H
@@ -30,7 +32,9 @@ void schedule_eval(const control_schedule *s, double t, double c[4]);
 /* The first breakpoint time strictly after t, or INFINITY. */
 double schedule_next_break(const control_schedule *s, double t);
 
-/* Reads the text form; 0, or -1 with "FILE:LINE: what" in err. */
-int schedule_parse(control_schedule *s, const char *path, char *err, size_t errlen);
+/* Reads the text form, with trim[4] the trimmed positions (NULL: none);
+** 0, or -1 with "FILE:LINE: what" in err. */
+int schedule_parse(control_schedule *s, const char *path, const double trim[4],
+                   char *err, size_t errlen);
 
 #endif
