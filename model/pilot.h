@@ -2,10 +2,13 @@
 ** pilot.h: a simple attitude-hold pilot for scripted flights.
 **
 ** With a pilot, a control schedule's longitudinal, lateral and pedal
-** columns are commands of pitch, roll and heading [deg] instead of control
-** positions; the pilot moves the cyclic and pedal from their trim positions
+** columns are commands of ground speed along the heading [kt], roll and
+** heading [deg] instead of control positions. The pilot flies the speed by
+** pitch attitude (theta_c = theta_trim + k_u e_u + i_u int(e_u), limited to
+** +-pitch_limit), banks against sideways drift (phi_c = phi_sched - k_v v),
+** and moves the cyclic and pedal from their trim positions
 ** by proportional-integral-derivative laws on the attitude errors e and
-** the body rates (the integrals are 3 extra states of the model):
+** the body rates (the integrals are 4 extra states of the model):
 **   lon = lon_trim + k_theta e_theta + i_theta int(e_theta) + k_q q
 **   lat = lat_trim - k_phi e_phi - i_phi int(e_phi) - k_p p
 **   ped = ped_trim - k_psi e_psi - i_psi int(e_psi) - k_r r
@@ -23,19 +26,23 @@ typedef struct {
     double k_phi, k_p;
     double k_psi, k_r;
     double i_theta, i_phi, i_psi;    /* integral gains [% / (rad s)] */
+    double theta_trim;               /* pitch attitude at the trim [rad] */
+    double k_u, i_u;                 /* speed loop [rad / (m/s)], [rad / m] */
+    double k_v;                      /* bank against sideways drift [rad / (m/s)] */
+    double pitch_limit;              /* [rad] */
     double limit;                    /* |control| bound for lon, lat, ped [%] */
 } pilot_params;
 
-/* Gains for the Bo105-class helicopter (natural frequencies near 2, 2 and
-** 1 rad/s in pitch, roll and yaw, damping about 0.7) around trim. */
-void pilot_default(pilot_params *p, const double trim[4]);
+/* Gains for a Bo105-class helicopter around the trim (controls trim[4],
+** pitch attitude theta_trim). */
+void pilot_default(pilot_params *p, const double trim[4], double theta_trim);
 
-#define PILOT_NSTATES 3   /* integrals of the pitch, roll and heading errors */
+#define PILOT_NSTATES 4   /* integrals of the pitch, roll, heading and speed errors */
 
-/* Control positions [%] from the scheduled commands sched (coll [%], pitch,
-** roll, heading [deg]), the rigid-body states y (rigidbody.h layout) and
-** the pilot's integrator states integ[3]; derivatives of those in dinteg
-** (may be NULL). */
+/* Control positions [%] from the scheduled commands sched (coll [%], speed
+** [kt], roll, heading [deg]), the rigid-body states y (rigidbody.h layout)
+** and the pilot's integrator states integ[4]; derivatives of those in
+** dinteg (may be NULL). */
 void pilot_controls(const pilot_params *p, const double *y, const double *integ,
                     const double sched[4], double out[4], double *dinteg);
 

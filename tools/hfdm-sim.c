@@ -48,8 +48,10 @@ static const char *const usage =
 "                       may be 'trim', 'trim+d' or 'trim-d'. '#' comments.\n"
 "                       Percent of travel: collective 0..100, cyclic and pedal\n"
 "                       -100..+100 (forward stick, right stick, right pedal positive).\n"
-"  --pilot              the schedule's lon, lat, ped columns are pitch, roll and\n"
-"                       heading commands [deg] for an attitude-hold pilot (model/pilot.h)\n"
+"  --pilot              the schedule's lon, lat, ped columns are commands of ground\n"
+"                       speed along the heading [kt], roll and heading [deg] for a\n"
+"                       speed- and attitude-hold pilot (model/pilot.h); 'trim' is\n"
+"                       the trim's speed, roll and heading\n"
 "  --freeze LIST        hold degrees of freedom: rot (body rates), hor (horizontal\n"
 "                       velocity), comma separated (constrained runs)\n"
 "\n"
@@ -314,8 +316,8 @@ int main(int argc, char **argv)
     double trim_cmd[4];
     memcpy(trim_cmd, tr.controls, sizeof trim_cmd);
     if (o.pilot) {
-        pilot_default(&pilot, tr.controls);
-        trim_cmd[1] = tr.y[RB_THETA] / DEG;
+        pilot_default(&pilot, tr.controls, tr.y[RB_THETA]);
+        trim_cmd[1] = o.ground ? o.taxi / KT : 0;
         trim_cmd[2] = tr.y[RB_PHI] / DEG;
         trim_cmd[3] = o.heading;
         heli_set_pilot(&h, &pilot);
