@@ -37,7 +37,7 @@ static double var_scale(int v)
 {
     switch (v) {
     case V_COLL: case V_LON: case V_LAT: case V_PED: return 10.0;
-    case V_Z: return 0.05;
+    case V_Z: return 0.01;
     case V_THETA: case V_PHI: return 0.05;
     case V_NUM: case V_NUT: return 5.0;
     default: return 0.003;   /* bristle deflections [m] */
@@ -231,6 +231,31 @@ static int setup(trim_ctx *c, double *guess, char *err, size_t errlen)
     return 0;
 }
 
+/* On the gear, the height is found first by bisection on the mean vertical
+** acceleration (the other unknowns at their guesses), so that Newton starts
+** with the struts loaded: from far off, a step can lift every contact off
+** the ground, where the bristle unknowns do nothing (a singular Jacobian). */
+static void settle_height(trim_ctx *c, double *guess)
+{
+    int iz = -1;
+    for (int i = 0; i < c->nvar; i++) if (c->var[i] == V_Z) iz = i;
+    if (iz < 0) return;
+    const struct vehicle *v = c->h->veh;
+    double zmax = -1e9, y[HELI_MAX_STATES], f[TRIM_MAX], us[TRIM_MAX];
+    for (int i = 0; i < v->ngear; i++) if (v->gear[i].pos_b[2] > zmax) zmax = v->gear[i].pos_b[2];
+    double touch = -c->h->env.ground_elevation - zmax;   /* CG height with the struts just touching */
+    double lo = touch, hi = touch + 0.5;                  /* falling at lo, pushed up at hi */
+    for (int it = 0; it < 25; it++) {
+        double mid = 0.5 * (lo + hi);
+        for (int i = 0; i < c->nvar; i++) us[i] = guess[i] * var_scale(c->var[i]);
+        us[iz] = mid;
+        build_state(c, us, y);
+        periodic_average(c, y, f);
+        if (f[2] > 0) lo = mid; else hi = mid;   /* f[2]: mean dw/dt */
+    }
+    guess[iz] = 0.5 * (lo + hi) / var_scale(V_Z);
+}
+
 int heli_trim(heli *h, const trim_setup *s, trim_result *r, char *err, size_t errlen)
 {
     trim_ctx c;
@@ -266,6 +291,7 @@ int heli_trim(heli *h, const trim_setup *s, trim_result *r, char *err, size_t er
                      s->collective, c.avg.thrust, w);
             return -1;
         }
+        if (s->kind == TRIM_GROUND) settle_height(&c, guess);
     }
 
     SUNContext ctx = NULL;
@@ -285,7 +311,7 @@ int heli_trim(heli *h, const trim_setup *s, trim_result *r, char *err, size_t er
     N_VConst(1.0, fs);
     if (KINInit(kin, residual_fn, u) || KINSetUserData(kin, &c) || KINSetLinearSolver(kin, LS, J)
         || KINSetFuncNormTol(kin, 1e-7) || KINSetScaledStepTol(kin, 1e-12)
-        || KINSetMaxSetupCalls(kin, 1) || KINSetNumMaxIters(kin, 40)
+        || KINSetMaxSetupCalls(kin, 1) || KINSetNumMaxIters(kin, 40) || KINSetMaxNewtonStep(kin, 5.0)
         || KINSetErrHandlerFn(kin, silent_handler, NULL)) {
         snprintf(err, errlen, "trim: KINSOL setup failed");
         goto done;
