@@ -293,6 +293,21 @@ int vehicle_load(struct vehicle *v, const char *path, char *err, size_t errlen)
     return rc;
 }
 
+int vehicle_set(struct vehicle *v, const char *assignment, char *err, size_t errlen)
+{
+    load_ctx c = { v->path, err, errlen };
+    char buf[512];
+    snprintf(buf, sizeof buf, "%s", assignment);
+    char *eq = strchr(buf, '=');
+    if (!eq) return fail(&c, 0, NULL, "expected key=value");
+    *eq = '\0';
+    char *key = trim(buf), *val = trim(eq + 1);
+    unsigned char seen[NKEYS] = { 0 };   /* an override may repeat a file's key */
+    if (*key == '\0' || *val == '\0') return fail(&c, 0, NULL, "expected key=value");
+    if (set_key(v, &c, 0, key, val, seen)) return -1;
+    return finish(v, &c);
+}
+
 double vehicle_control_pitch(const struct vehicle *v, int c, double pct)
 {
     const control_map *m = &v->control[c];

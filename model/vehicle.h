@@ -55,6 +55,10 @@ struct vehicle {
 ** 0, or -1 with a message "FILE:LINE: KEY: what" in err. */
 int vehicle_load(struct vehicle *v, const char *path, char *err, size_t errlen);
 
+/* Overrides one key of a loaded vehicle, "key=value" as in the file (gear
+** keys included); the derived data are rebuilt. 0, or -1 with err. */
+int vehicle_set(struct vehicle *v, const char *assignment, char *err, size_t errlen);
+
 /* Blade pitch [rad] of control c at pct percent of travel. */
 double vehicle_control_pitch(const struct vehicle *v, int c, double pct);
 

@@ -30,6 +30,8 @@ static const char *const usage =
 "\n"
 "Vehicle and start:\n"
 "  --vehicle FILE       vehicle file (default lut/vehicles/bo105.txt)\n"
+"  --set KEY=VALUE      override one key of the vehicle file (repeatable), e.g.\n"
+"                       --set gear.tw.across.mu_c=0.05\n"
 "  --trim hover|ground  initial trim (default hover): hover out of ground effect,\n"
 "                       or on the gear with the rotor turning\n"
 "  --height M           hover: CG height above the ground [m] (default 300)\n"
@@ -80,6 +82,8 @@ static const char *const usage =
 
 typedef struct {
     const char *vehicle, *schedule, *out, *db, *table, *flight;
+    const char *set[32];
+    int nset;
     int ground, pilot;
     unsigned freeze;
     double height, coll, taxi, heading, elevation, isa_dev, wind[3], duration, rate, ref[2];
@@ -118,6 +122,10 @@ static int parse_args(int argc, char **argv, options *o)
         i++;
         if (strcmp(a, "--vehicle") == 0) o->vehicle = v;
         else if (strcmp(a, "--schedule") == 0) o->schedule = v;
+        else if (strcmp(a, "--set") == 0) {
+            if (o->nset == 32) { fprintf(stderr, "hfdm-sim: at most 32 --set\n"); return -1; }
+            o->set[o->nset++] = v;
+        }
         else if (strcmp(a, "--out") == 0) o->out = v;
         else if (strcmp(a, "--db") == 0) o->db = v;
         else if (strcmp(a, "--table") == 0) o->table = v;
@@ -300,6 +308,8 @@ int main(int argc, char **argv)
     static struct vehicle v;
     char err[1024];
     if (vehicle_load(&v, o.vehicle, err, sizeof err)) { fprintf(stderr, "hfdm-sim: %s\n", err); return 1; }
+    for (int i = 0; i < o.nset; i++)
+        if (vehicle_set(&v, o.set[i], err, sizeof err)) { fprintf(stderr, "hfdm-sim: --set %s: %s\n", o.set[i], err); return 1; }
     heli h;
     if (heli_init(&h, &v, err, sizeof err)) { fprintf(stderr, "hfdm-sim: %s\n", err); return 1; }
     h.env.ground_elevation = o.elevation;
