@@ -37,7 +37,7 @@ TOOLS      = $(TOOL_SRC:tools/%.c=$(B)/%)
 UNITS      = $(UNIT_SRC:tests/unit/%.c=$(B)/tests/%)
 BENCHES    = $(BENCH_SRC:tests/bench/%.c=$(B)/bench/%)
 
-.PHONY: all test test-plain test-san bench demo deps clean
+.PHONY: all test bench demo deps deps-check clean
 all: $(B)/hfdm.so $(TOOLS) $(UNITS)
 
 $(B)/obj/%.o: %.c
@@ -76,17 +76,13 @@ $(B)/bench/%: tests/bench/%.c $(B)/libhfdm_model.a
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) $< $(B)/libhfdm_model.a -o $@ -lsqlite3 $(SUNDIALS) $(LIBS)
 
-# Tests run twice: a plain -O2 build, then an ASan+UBSan build in build/san.
-test: deps-check
-	$(MAKE) test-plain
-	$(MAKE) test-san
+# Tests run on two builds: a plain -O2 one and an ASan+UBSan one (gcc) in
+# build/san; tests/run prints one total over both.
+SAN_FLAGS = -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
 
-test-plain: all
-	tests/run $(B)
-
-test-san:
-	$(MAKE) B=build/san OPT=-O1 SAN="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all" all
-	HFDM_SAN=1 tests/run build/san
+test: deps-check all
+	@$(MAKE) --no-print-directory B=build/san CC=gcc OPT=-O1 SAN="$(SAN_FLAGS)" all
+	@tests/run $(B) build/san
 
 bench: all $(BENCHES)
 	tests/bench/run $(B)
