@@ -38,8 +38,9 @@ static int read_state(sqlite3_context *ctx, sqlite3_value **argv, double *x, dou
         sqlite3_result_null(ctx);
         return 0;
     }
-    *x = fabs(a[0]) / a[2];
-    *z = a[1] / a[2];
+    double inv = 1 / a[2];
+    *x = fabs(a[0]) * inv;
+    *z = a[1] * inv;
     *vh = a[2];
     return 1;
 }
