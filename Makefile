@@ -37,7 +37,7 @@ TOOLS      = $(TOOL_SRC:tools/%.c=$(B)/%)
 UNITS      = $(UNIT_SRC:tests/unit/%.c=$(B)/tests/%)
 BENCHES    = $(BENCH_SRC:tests/bench/%.c=$(B)/bench/%)
 
-.PHONY: all test test-plain test-san bench demo deps clean
+.PHONY: all test test-plain test-san bench demo deps deps-check node-deps clean
 all: $(B)/hfdm.so $(TOOLS) $(UNITS)
 
 $(B)/obj/%.o: %.c
@@ -77,7 +77,7 @@ $(B)/bench/%: tests/bench/%.c $(B)/libhfdm_model.a
 	$(CC) $(ALL_CFLAGS) $< $(B)/libhfdm_model.a -o $@ -lsqlite3 $(SUNDIALS) $(LIBS)
 
 # Tests run twice: a plain -O2 build, then an ASan+UBSan build in build/san.
-test: deps-check
+test: deps-check node-deps
 	$(MAKE) test-plain
 	$(MAKE) test-san
 
@@ -99,6 +99,10 @@ deps:
 
 deps-check:
 	@.ci/deps --check
+
+# The Node client test's better-sqlite3 (npm ci in tests/clients, once).
+node-deps:
+	@.ci/deps --node
 
 clean:
 	rm -rf build
