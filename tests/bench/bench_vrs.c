@@ -1,0 +1,189 @@
+/*
+** bench_vrs.c: what the VRS functions cost in a table scan, against what
+** SQLite itself spends reading the same three columns.
+**
+**   build/bench/bench_vrs [EXTENSION]        (default build/hfdm.so)
+**
+** Fills an in-memory table with 2 million (vx, vz, vh) samples spread like
+** flight data (mostly forward flight, some hover, some descent near vortex
+** ring state), then runs each query below once per repetition, one after
+** the other, REPETITIONS times in this one process. Prints the median
+** nanoseconds per row and the median ratio to the baseline of the same
+** repetition, with the target beside it. It judges nothing: a benchmark
+** informs, the tests never assert a time.
+*/
+#include <math.h>
+#include <sqlite3.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#define N_ROWS 2000000
+#define REPETITIONS 7
+
+typedef struct {
+    const char *label;
+    const char *where;
+    double target; /* ratio to the baseline to stay within; 0: none */
+} bench_query;
+
+static const bench_query queries[] = {
+    {"baseline (SQLite reads 3 columns)", "vx + vz + vh < 0", 0},
+    {"vrs_margin(vx, vz, vh) < 0", "vrs_margin(vx, vz, vh) < 0", 1.3},
+    {"in_vrs(vx, vz, vh) = 1", "in_vrs(vx, vz, vh) = 1", 0},
+    {"induced_velocity(vx, vz, vh) < 0", "induced_velocity(vx, vz, vh) < 0", 1.5},
+};
+#define N_QUERIES (sizeof queries / sizeof queries[0])
+
+/* splitmix64: a small, reproducible generator with its state on the stack. */
+static double uniform(uint64_t *state)
+{
+    uint64_t z = (*state += 0x9e3779b97f4a7c15u);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9u;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebu;
+    z ^= z >> 31;
+    return (double)(z >> 11) * 0x1.0p-53;
+}
+
+static double gaussian(uint64_t *state)
+{
+    double u = uniform(state), v = uniform(state);
+    return sqrt(-2.0 * log(1.0 - u)) * cos(6.283185307179586 * v);
+}
+
+/* One sample in m/s: vh from weight and density altitude (9.5-12.5 m/s);
+** 75 % forward flight, 10 % hover and low speed, 15 % descending at low
+** speed through and around the VRS band. */
+static void sample(uint64_t *state, double *vx, double *vz, double *vh)
+{
+    double kind = uniform(state);
+    *vh = 9.5 + 3.0 * uniform(state);
+    if (kind < 0.75) {
+        *vx = 25.0 + 50.0 * uniform(state);
+        *vz = 2.5 * gaussian(state);
+    } else if (kind < 0.85) {
+        *vx = 12.0 * uniform(state);
+        *vz = 1.5 * gaussian(state);
+    } else {
+        *vx = 15.0 * uniform(state);
+        *vz = -(0.2 + 1.8 * uniform(state)) * *vh;
+    }
+}
+
+static int fail(sqlite3 *db, const char *what)
+{
+    fprintf(stderr, "bench_vrs: %s: %s\n", what, db ? sqlite3_errmsg(db) : "out of memory");
+    sqlite3_close(db);
+    return 1;
+}
+
+static int fill(sqlite3 *db)
+{
+    sqlite3_stmt *insert;
+    uint64_t state = 2005; /* the year of Johnson's report */
+    if (sqlite3_exec(db, "CREATE TABLE t(vx REAL, vz REAL, vh REAL); BEGIN", NULL, NULL, NULL) ||
+        sqlite3_prepare_v2(db, "INSERT INTO t VALUES (?, ?, ?)", -1, &insert, NULL))
+        return 1;
+    for (int i = 0; i < N_ROWS; i++) {
+        double vx, vz, vh;
+        sample(&state, &vx, &vz, &vh);
+        sqlite3_bind_double(insert, 1, vx);
+        sqlite3_bind_double(insert, 2, vz);
+        sqlite3_bind_double(insert, 3, vh);
+        if (sqlite3_step(insert) != SQLITE_DONE) {
+            sqlite3_finalize(insert);
+            return 1;
+        }
+        sqlite3_reset(insert);
+    }
+    sqlite3_finalize(insert);
+    return sqlite3_exec(db, "COMMIT", NULL, NULL, NULL);
+}
+
+static double now_ns(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec * 1e9 + ts.tv_nsec;
+}
+
+/* Runs a prepared count(*) once: ns per row, and the count in *count. */
+static double time_scan(sqlite3_stmt *stmt, sqlite3_int64 *count)
+{
+    double start = now_ns();
+    int rc = sqlite3_step(stmt);
+    double elapsed = now_ns() - start;
+    *count = rc == SQLITE_ROW ? sqlite3_column_int64(stmt, 0) : -1;
+    sqlite3_reset(stmt);
+    return elapsed / N_ROWS;
+}
+
+static int by_value(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static double median(double *v, int n)
+{
+    qsort(v, (size_t)n, sizeof *v, by_value);
+    return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
+}
+
+int main(int argc, char **argv)
+{
+    const char *extension = argc > 1 ? argv[1] : "build/hfdm.so";
+    sqlite3 *db = NULL;
+    sqlite3_stmt *stmt[N_QUERIES] = {0};
+    double ns[N_QUERIES][REPETITIONS], ratio[N_QUERIES][REPETITIONS];
+    sqlite3_int64 count[N_QUERIES];
+    char *err = NULL;
+
+    if (sqlite3_open(":memory:", &db) != SQLITE_OK) return fail(db, "cannot open a database");
+    sqlite3_db_config(db, SQLITE_DBCONFIG_ENABLE_LOAD_EXTENSION, 1, NULL);
+    if (sqlite3_load_extension(db, extension, NULL, &err) != SQLITE_OK) {
+        fprintf(stderr, "bench_vrs: cannot load %s: %s\n", extension, err ? err : "?");
+        sqlite3_free(err);
+        sqlite3_close(db);
+        return 1;
+    }
+    if (fill(db)) return fail(db, "cannot fill the table");
+    for (size_t q = 0; q < N_QUERIES; q++) {
+        char *sql = sqlite3_mprintf("SELECT count(*) FROM t WHERE %s", queries[q].where);
+        int rc = sql ? sqlite3_prepare_v2(db, sql, -1, &stmt[q], NULL) : SQLITE_NOMEM;
+        sqlite3_free(sql);
+        if (rc != SQLITE_OK) {
+            for (size_t k = 0; k < q; k++) sqlite3_finalize(stmt[k]);
+            return fail(db, queries[q].where);
+        }
+    }
+
+    for (size_t q = 0; q < N_QUERIES; q++) time_scan(stmt[q], &count[q]); /* warm-up */
+    for (int r = 0; r < REPETITIONS; r++)
+        for (size_t q = 0; q < N_QUERIES; q++) ns[q][r] = time_scan(stmt[q], &count[q]);
+    for (int r = 0; r < REPETITIONS; r++)
+        for (size_t q = 0; q < N_QUERIES; q++) ratio[q][r] = ns[q][r] / ns[0][r];
+
+    printf("bench_vrs: %d rows of (vx, vz, vh), %d repetitions, medians; %s\n",
+           N_ROWS, REPETITIONS, sqlite3_libversion());
+    printf("  %-36s %8s %7s %-12s %10s\n", "SELECT count(*) FROM t WHERE", "ns/row", "ratio",
+           "target", "rows");
+    for (size_t q = 0; q < N_QUERIES; q++) {
+        double t = median(ns[q], REPETITIONS), x = median(ratio[q], REPETITIONS);
+        char target[32] = "";
+        if (queries[q].target > 0)
+            snprintf(target, sizeof target, "%.1fx %s", queries[q].target,
+                     x <= queries[q].target ? "met" : "MISSED");
+        printf("  %-36s %8.1f %6.2fx %-12s %10lld\n", queries[q].label, t, x, target,
+               (long long)count[q]);
+    }
+    if (count[1] != count[2])
+        printf("  note: vrs_margin < 0 and in_vrs = 1 disagree on %lld rows\n",
+               (long long)llabs(count[1] - count[2]));
+
+    for (size_t q = 0; q < N_QUERIES; q++) sqlite3_finalize(stmt[q]);
+    sqlite3_close(db);
+    return 0;
+}
