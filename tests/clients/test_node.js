@@ -69,7 +69,14 @@ function main() {
         return 1;
     }
     const db = new Database(':memory:');
-    const value = (sql, ...args) => db.prepare('SELECT ' + sql).pluck().get(...args);
+    // A query that raises gives its message, which fails every check.
+    const value = (sql, ...args) => {
+        try {
+            return db.prepare('SELECT ' + sql).pluck().get(...args);
+        } catch (e) {
+            return 'error: ' + e.message;
+        }
+    };
 
     const before = functionSet(db);
     try {

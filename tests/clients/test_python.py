@@ -47,7 +47,7 @@ def check(cond, what, *diagnostics):
 
 
 def near(got, want, tol, what):
-    ok = got is not None and abs(got - want) <= tol
+    ok = isinstance(got, (int, float)) and abs(got - want) <= tol
     return check(ok, "%s (%s, want %s +- %g)" % (what, got, want, tol))
 
 
@@ -84,8 +84,26 @@ def function_set(db):
             db.execute("SELECT name, narg, flags FROM pragma_function_list")}
 
 
+class SqlError:
+    """What value() gives for a query that raised: fails every check, says why."""
+
+    def __init__(self, error):
+        self.error = error
+
+    def __repr__(self):
+        return "error: %s" % self.error
+
+    def __sub__(self, other):
+        return self
+
+    __rsub__ = __sub__
+
+
 def value(db, sql, *args):
-    return db.execute("SELECT " + sql, args).fetchone()[0]
+    try:
+        return db.execute("SELECT " + sql, args).fetchone()[0]
+    except sqlite3.Error as e:
+        return SqlError(e)
 
 
 def open_with_extension():
@@ -182,7 +200,7 @@ def test_values(db):
          "induced_velocity: kappa scales the result")
     v0 = value(db, "induced_velocity(0, -1.0, 1, 1, 0)")
     v1 = value(db, "induced_velocity(0, -1.0, 1, 1, 1)")
-    check(v0 is not None and v1 is not None and v1 > v0,
+    check(isinstance(v0, float) and isinstance(v1, float) and v1 > v0,
           "induced_velocity: f = 0 removes the VRS increment (%s < %s)" % (v0, v1))
 
     # The boundary table of vrs-model.md, scaled by vh.
@@ -230,16 +248,18 @@ def test_nulls(db):
                 a = list(args)
                 a[i] = bad
                 sql = "%s(%s)" % (name, ", ".join(a))
-                if value(db, sql) is not None:
-                    bad_args.append(sql + " is not NULL")
+                got = value(db, sql)
+                if got is not None:
+                    bad_args.append("%s is %r, not NULL" % (sql, got))
     check(not bad_args, "NULL, text that is not a number and infinities give NULL", *bad_args)
 
     nonpositive = []
     for sql in ("vrs_margin(5, -8, 0)", "vrs_margin(5, -8, -10)", "in_vrs(5, -8, 0)",
                 "vrs_onset(5, 0)", "vrs_exit(5, -1)", "induced_velocity(5, -8, 0)",
                 "hover_induced_velocity(21582, 0, 4.91)", "hover_induced_velocity(21582, 1.225, 0)"):
-        if value(db, sql) is not None:
-            nonpositive.append(sql + " is not NULL")
+        got = value(db, sql)
+        if got is not None:
+            nonpositive.append("%s is %r, not NULL" % (sql, got))
     check(not nonpositive, "vh <= 0 (and rho, R <= 0) gives NULL", *nonpositive)
     check(value(db, "convert_unit(NULL, 'kt', 'm/s')") is None,
           "convert_unit(NULL, 'kt', 'm/s') is NULL")
