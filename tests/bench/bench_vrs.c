@@ -21,7 +21,7 @@
 #include <time.h>
 
 #define N_ROWS 2000000
-#define REPETITIONS 7
+#define REPETITIONS 11
 
 typedef struct {
     const char *label;
@@ -31,6 +31,8 @@ typedef struct {
 
 static const bench_query queries[] = {
     {"baseline (SQLite reads 3 columns)", "vx + vz + vh < 0", 0},
+    /* What any 3-argument function call costs SQLite: the floor of the rest. */
+    {"max(vx, vz, vh) < 0 (built-in call)", "max(vx, vz, vh) < 0", 0},
     {"vrs_margin(vx, vz, vh) < 0", "vrs_margin(vx, vz, vh) < 0", 1.3},
     {"in_vrs(vx, vz, vh) = 1", "in_vrs(vx, vz, vh) = 1", 0},
     {"induced_velocity(vx, vz, vh) < 0", "induced_velocity(vx, vz, vh) < 0", 1.5},
@@ -179,9 +181,9 @@ int main(int argc, char **argv)
         printf("  %-36s %8.1f %6.2fx %-12s %10lld\n", queries[q].label, t, x, target,
                (long long)count[q]);
     }
-    if (count[1] != count[2])
+    if (count[2] != count[3])
         printf("  note: vrs_margin < 0 and in_vrs = 1 disagree on %lld rows\n",
-               (long long)llabs(count[1] - count[2]));
+               (long long)llabs(count[2] - count[3]));
 
     for (size_t q = 0; q < N_QUERIES; q++) sqlite3_finalize(stmt[q]);
     sqlite3_close(db);
