@@ -37,7 +37,7 @@ TOOLS      = $(TOOL_SRC:tools/%.c=$(B)/%)
 UNITS      = $(UNIT_SRC:tests/unit/%.c=$(B)/tests/%)
 BENCHES    = $(BENCH_SRC:tests/bench/%.c=$(B)/bench/%)
 
-.PHONY: all test bench demo deps deps-check clean
+.PHONY: all test bench demo deps deps-check node-deps clean
 all: $(B)/hfdm.so $(TOOLS) $(UNITS)
 
 $(B)/obj/%.o: %.c
@@ -80,7 +80,7 @@ $(B)/bench/%: tests/bench/%.c $(B)/libhfdm_model.a
 # build/san; tests/run prints one total over both.
 SAN_FLAGS = -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
 
-test: deps-check all
+test: deps-check node-deps all
 	@$(MAKE) --no-print-directory B=build/san CC=gcc OPT=-O1 SAN="$(SAN_FLAGS)" all
 	@tests/run $(B) build/san
 
@@ -95,6 +95,10 @@ deps:
 
 deps-check:
 	@.ci/deps --check
+
+# The Node client test's better-sqlite3 (npm ci in tests/clients, once).
+node-deps:
+	@.ci/deps --node
 
 clean:
 	rm -rf build
