@@ -9,6 +9,7 @@
 #include <sqlite3ext.h>
 SQLITE_EXTENSION_INIT1
 #include <math.h>
+#include <stddef.h>
 
 #include "hfdm_ext.h"
 
