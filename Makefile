@@ -61,12 +61,19 @@ $(B)/obj/gen/vrs_table.o: $(GEN)
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -c $< -o $@
 
+# Tools embed the SQL they run: sql/X.sql becomes the bytes in $(B)/gen/X_sql.h.
+$(B)/gen/%_sql.h: sql/%.sql
+	@mkdir -p $(@D)
+	{ od -An -v -tx1 $< | sed 's/ \([0-9a-f][0-9a-f]\)/0x\1,/g'; echo 0x00; } > $@.tmp && mv $@.tmp $@
+
+$(B)/hfdm-import: $(B)/gen/schema_sql.h
+
 $(B)/hfdm.so: $(EXT_OBJ) $(B)/libhfdm_model.a
 	$(CC) $(ALL_CFLAGS) -shared $(EXT_OBJ) $(B)/libhfdm_model.a -o $@ $(LIBS)
 
 $(B)/hfdm-%: tools/hfdm-%.c $(TOOL_OBJ) $(B)/libhfdm_model.a
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) -Itools $< $(TOOL_OBJ) $(B)/libhfdm_model.a -o $@ -lsqlite3 $(SUNDIALS) $(LIBS) -lpthread
+	$(CC) $(ALL_CFLAGS) -Itools -I$(B)/gen $< $(TOOL_OBJ) $(B)/libhfdm_model.a -o $@ -lsqlite3 $(SUNDIALS) $(LIBS) -lpthread
 
 $(B)/tests/%: tests/unit/%.c tests/unit/check.h $(B)/libhfdm_model.a
 	@mkdir -p $(@D)

@@ -1,0 +1,197 @@
+#!/usr/bin/env bash
+# test_import.sh: hfdm-import on the small exports of tests/data (TAP lines).
+# Run from the repository root by tests/run (HFDM_BUILD is the build directory).
+set -u
+B=${HFDM_BUILD:-build}
+IMPORT=$B/hfdm-import
+D=tests/data
+MAP=$D/maps/test.map
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+DB=$TMP/flights.db
+
+ok() { echo "ok - $1"; }
+nok() { echo "not ok - $1"; shift; for l in "$@"; do echo "#   $l"; done; }
+
+# same NAME GOT WANT
+same() {
+    if [ "$2" = "$3" ]; then ok "$1"; else nok "$1" "got:  $2" "want: $3"; fi
+}
+
+# q SQL: one value from the test database (no extension needed)
+q() { sqlite3 -batch "$DB" "$1"; }
+
+# run ARGS...: runs the importer, keeping its status, stdout and stderr
+run() {
+    "$IMPORT" "$@" >"$TMP/out" 2>"$TMP/err"
+    status=$?
+    out=$(cat "$TMP/out")
+    err=$(cat "$TMP/err")
+}
+
+# refused NAME WANT_STATUS WANT_FIRST_ERROR_LINE ARGS...
+refused() {
+    local name=$1 want_status=$2 want=$3
+    shift 3
+    local before after
+    before=$(q "SELECT count(*) || '/' || (SELECT count(*) FROM sample) FROM flight" 2>/dev/null)
+    run "$@"
+    after=$(q "SELECT count(*) || '/' || (SELECT count(*) FROM sample) FROM flight" 2>/dev/null)
+    same "$name: exit status" "$status" "$want_status"
+    same "$name: message" "$(head -n 1 <<<"$err")" "$want"
+    same "$name: nothing written" "$after" "$before"
+}
+
+if [ ! -x "$IMPORT" ]; then
+    nok "hfdm-import is built" "no $IMPORT"
+    exit 1
+fi
+
+# --- help and usage
+run --help
+same "--help exits 0" "$status" 0
+for word in '--map' '--on-duplicate=MODE' '--on-unsorted=MODE' 'export column = parameter unit' \
+            '--flight' '--vehicle' '--schema' '--dry-run' 'Exit status'; do
+    if grep -q -F -- "$word" <<<"$out"; then ok "--help documents $word"; else nok "--help documents $word"; fi
+done
+run "$DB" $D/good.csv
+same "no map: usage error" "$status" 2
+same "no map: message" "$err" "hfdm-import: no map (-m MAP) (see --help)"
+run -m $MAP --on-duplicate=mean "$DB" $D/good.csv
+same "bad --on-duplicate" "$err" "hfdm-import: --on-duplicate: 'mean' is not reject, first, last or average"
+run -m $MAP --on-unsorted=ignore "$DB" $D/good.csv
+same "bad --on-unsorted" "$err" "hfdm-import: --on-unsorted: 'ignore' is not reject or sort"
+[ -e "$DB" ] && rm -f "$DB"
+
+# --- a good file: the schema is created, values converted to SI
+run -m $MAP "$DB" $D/good.csv
+same "good.csv imported" "$status" 0
+same "good.csv summary" "$out" "$D/good.csv: flight 'good': 10 samples, t 0 to 9 s, 0 masked values (0 blank or NaN, 0 out of range), 0 duplicates merged, 0 rows reordered"
+same "schema version recorded" "$(q 'PRAGMA user_version')" 1
+same "schema tables" "$(q "SELECT group_concat(name, ' ') FROM (SELECT name FROM sqlite_schema WHERE type = 'table' ORDER BY name)")" \
+     "event event_definition flight parameter sample vehicle"
+same "every parameter is a sample column" \
+     "$(q "SELECT count(*) FROM parameter WHERE name NOT IN (SELECT name FROM pragma_table_info('sample'))")" 0
+same "every sample column but flight, t is a parameter" \
+     "$(q "SELECT count(*) FROM pragma_table_info('sample') WHERE name NOT IN (SELECT name FROM parameter) AND name NOT IN ('flight', 't')")" 0
+same "flight row" "$(q "SELECT name, samples, masked, t_first, t_last, source FROM flight")" "good|10|0|0.0|9.0|$D/good.csv"
+same "ft to m" "$(q "SELECT pressure_altitude FROM sample WHERE t = 5")" "594.36"
+same "kt to m/s" "$(q "SELECT round(ias, 12) FROM sample WHERE t = 5")" "7.716666666667"
+same "ft/min to m/s" "$(q "SELECT round(vertical_speed, 12) FROM sample WHERE t = 5")" "4.572"
+same "deg to rad" "$(q "SELECT round(roll, 9), round(heading, 9) FROM sample WHERE t = 5")" "-0.026179939|1.605702912"
+same "% to ratio" "$(q "SELECT rotor_speed, torque FROM sample WHERE t = 5")" "1.0|0.85"
+same "degC to K" "$(q "SELECT round(oat, 9) FROM sample WHERE t = 5")" "288.15"
+same "lb to kg" "$(q "SELECT round(gross_mass, 9) FROM sample WHERE t = 5")" "2199.46940213"
+same "weight on skids stored as integer" "$(q "SELECT group_concat(typeof(weight_on_skids) || weight_on_skids, ' ') FROM sample WHERE t < 3")" "integer1 integer1 integer0"
+same "lat, lon in degrees" "$(q "SELECT lat, lon FROM sample WHERE t = 9")" "47.2616|11.3522"
+same "unmapped parameters are NULL" "$(q "SELECT count(*) FROM sample WHERE p IS NULL AND tas IS NULL AND nz IS NULL")" 10
+same "quoted field with a comma read as one" "$(q "SELECT count(*) FROM sample WHERE t = 6")" 1
+same "customary view gives the export back" \
+     "$(q "SELECT round(ias_kt, 9), round(vertical_speed_fpm, 9), round(pressure_altitude_ft, 9), round(roll_deg, 9) FROM sample_customary WHERE t = 5")" \
+     "15.0|900.0|1950.0|-1.5"
+
+# --- masked values: blank, NaN, NA, N/A, NULL; out of range (incl. below 0 K, inf, WOW 2)
+run -m $MAP "$DB" $D/masked.csv
+same "masked.csv imported" "$status" 0
+same "masked.csv summary counts" "$out" "$D/masked.csv: flight 'masked': 5 samples, t 0 to 4 s, 12 masked values (7 blank or NaN, 5 out of range), 0 duplicates merged, 0 rows reordered"
+same "masked count stored" "$(q "SELECT masked FROM flight WHERE name = 'masked'")" 12
+M="FROM sample WHERE flight = (SELECT id FROM flight WHERE name = 'masked')"
+same "blank, nan, N/A are NULL" "$(q "SELECT count(*) $M AND ias IS NULL AND t IN (0, 1, 2)")" 3
+same "NaN, NA, NULL are NULL" "$(q "SELECT (SELECT lat $M AND t = 1) IS NULL, (SELECT lon $M AND t = 2) IS NULL, (SELECT rotor_speed $M AND t = 2) IS NULL")" "1|1|1"
+same "999 kt out of range is NULL" "$(q "SELECT ias IS NULL, roll IS NULL, oat IS NULL $M AND t = 3")" "1|1|1"
+same "inf and WOW 2 are NULL, the rest kept" "$(q "SELECT vertical_speed IS NULL, weight_on_skids IS NULL, round(ias, 6) $M AND t = 4")" "1|1|4.115556"
+same "all NULLs accounted for" "$(q "SELECT sum((lat IS NULL) + (lon IS NULL) + (ias IS NULL) + (vertical_speed IS NULL) + (roll IS NULL) + (rotor_speed IS NULL) + (oat IS NULL) + (gross_mass IS NULL) + (weight_on_skids IS NULL)) $M")" 12
+
+# --- duplicated times
+refused "duplicates rejected by default" 1 \
+    "hfdm-import: $D/duplicated.csv:4: duplicate time 1 (flight 'duplicated', also at line 3); use --on-duplicate=first|last|average" \
+    -m $MAP "$DB" $D/duplicated.csv
+same "refusal named" "$(sed -n 2p <<<"$err")" "hfdm-import: $D/duplicated.csv: refused, nothing imported"
+DUP="FROM sample WHERE flight = (SELECT id FROM flight WHERE name = 'duplicated') AND t = 1"
+run -m $MAP --on-duplicate=first "$DB" $D/duplicated.csv
+same "--on-duplicate=first" "$status|$(q "SELECT round(ias * 3600 / 1852, 9), torque, weight_on_skids $DUP")|$(q "SELECT samples FROM flight WHERE name = 'duplicated'")" "0|10.0|0.5|1|3"
+run -m $MAP --on-duplicate=last "$DB" $D/duplicated.csv
+same "--on-duplicate=last (NULLs and all)" "$status|$(q "SELECT ias IS NULL, torque, weight_on_skids $DUP")" "0|1|0.6|0"
+run -m $MAP --on-duplicate=average "$DB" $D/duplicated.csv
+same "--on-duplicate=average of non-NULL, discrete last" "$status|$(q "SELECT round(ias * 3600 / 1852, 9), round(torque, 12), weight_on_skids $DUP")" "0|15.0|0.55|0"
+same "average summary" "$(grep -o '2 duplicates merged' <<<"$out")" "2 duplicates merged"
+
+# --- time going backwards
+refused "unsorted rejected by default" 1 \
+    "hfdm-import: $D/unsorted.csv:4: time 1 is before the previous sample's 2 (flight 'unsorted'); use --on-unsorted=sort" \
+    -m $MAP "$DB" $D/unsorted.csv
+run -m $MAP --on-unsorted=sort "$DB" $D/unsorted.csv
+same "--on-unsorted=sort" "$status|$(q "SELECT group_concat(t || ':' || round(ias * 3600 / 1852), ' ') FROM (SELECT * FROM sample WHERE flight = (SELECT id FROM flight WHERE name = 'unsorted') ORDER BY t)")" \
+     "0|0.0:0.0 1.0:10.0 2.0:20.0 3.0:30.0"
+
+# --- gaps are kept as gaps
+run -m $MAP "$DB" $D/gap.csv
+same "gap kept" "$status|$(q "SELECT group_concat(t, ' ') FROM sample WHERE flight = (SELECT id FROM flight WHERE name = 'gap')")" "0|0.0 1.0 30.0 31.0"
+
+# --- malformed files: refused whole, with the line
+refused "wrong number of fields" 1 "hfdm-import: $D/malformed_fields.csv:3: 16 fields, the header has 17" -m $MAP "$DB" $D/malformed_fields.csv
+refused "not a number" 1 "hfdm-import: $D/malformed_number.csv:4: column 'IAS (kt)': not a number: 'fast'" -m $MAP "$DB" $D/malformed_number.csv
+refused "missing time" 1 "hfdm-import: $D/malformed_time.csv:3: column 'Time (s)': missing or invalid time ''" -m $MAP "$DB" $D/malformed_time.csv
+refused "bad header" 1 "hfdm-import: $D/malformed_header.csv:1: bad header: no column 'IAS (kt)' (map line 7)" -m $MAP "$DB" $D/malformed_header.csv
+refused "unterminated quote" 1 "hfdm-import: $D/malformed_quote.csv:3: unterminated quoted field (opened on line 3)" -m $MAP "$DB" $D/malformed_quote.csv
+refused "empty file" 1 "hfdm-import: $D/empty.csv: empty file (no header)" -m $MAP "$DB" $D/empty.csv
+refused "missing file" 1 "hfdm-import: $D/nonexistent.csv: No such file or directory" -m $MAP "$DB" $D/nonexistent.csv
+refused "error in the second flight of a file: nothing of the first" 1 \
+    "hfdm-import: $D/multi_bad.csv:5: column 'IAS (kt)': not a number: '12kt'" -m $D/maps/multi.map "$DB" $D/multi_bad.csv
+same "no flight of the refused file" "$(q "SELECT count(*) FROM flight WHERE name IN ('C1', 'C2')")" 0
+
+# --- wrong maps: usage errors, nothing read
+refused "unknown parameter" 2 "hfdm-import: $D/maps/bad_param.map:2: unknown parameter 'airspeed' (see table parameter)" -m $D/maps/bad_param.map "$DB" $D/good.csv
+refused "unknown unit" 2 "hfdm-import: $D/maps/bad_unit.map:2: unknown unit 'furlong/fortnight'" -m $D/maps/bad_unit.map "$DB" $D/good.csv
+refused "unit of another dimension" 2 "hfdm-import: $D/maps/wrong_dim.map:2: cannot convert 'ft' (length) to 'm/s' (speed) for 'ias'" -m $D/maps/wrong_dim.map "$DB" $D/good.csv
+refused "no time column" 2 "hfdm-import: $D/maps/no_time.map: no column is mapped to t (the time)" -m $D/maps/no_time.map "$DB" $D/good.csv
+refused "map syntax" 2 "hfdm-import: $D/maps/syntax.map:2: expected 'export column = parameter unit'" -m $D/maps/syntax.map "$DB" $D/good.csv
+refused "parameter mapped twice" 2 "hfdm-import: $D/maps/twice.map:3: parameter 'ias' is mapped twice (line 2)" -m $D/maps/twice.map "$DB" $D/good.csv
+refused "no unit" 2 "hfdm-import: $D/maps/no_unit.map:2: no unit for 'ias' (for example 'm/s')" -m $D/maps/no_unit.map "$DB" $D/good.csv
+refused "unknown vehicle" 2 "hfdm-import: unknown vehicle 'Bo106' (not in table vehicle)" -m $MAP --vehicle Bo106 "$DB" $D/good.csv
+
+# --- several flights in one file (flight column), files independent of each other
+run -m $D/maps/multi.map "$DB" $D/multi.csv $D/malformed_number.csv
+same "a bad file does not stop the others" "$status" 1
+same "flight column: two flights" "$(q "SELECT group_concat(name || ':' || samples, ' ') FROM (SELECT * FROM flight WHERE name IN ('A1', 'B2') ORDER BY name)")" "A1:3 B2:2"
+same "flight column: samples in their flights" "$(q "SELECT count(*) FROM sample s JOIN flight f ON f.id = s.flight WHERE f.name = 'B2' AND s.lat = 47.36")" 2
+
+# --- idempotency: re-import replaces the flight, keeps its id and metadata
+q "INSERT INTO vehicle (vehicle, rotor_radius, blades, empty_mass, max_gross_mass) VALUES ('Bo105', 4.91, 4, 1276, 2500)"
+run -m $MAP --vehicle Bo105 --tail D-HXYZ --takeoff-mass 2200 "$DB" $D/good.csv
+id1=$(q "SELECT id FROM flight WHERE name = 'good'")
+total1=$(q "SELECT count(*) FROM sample")
+q "INSERT INTO event_definition (name, quantity, comparison, threshold) VALUES ('t', 'roll', '>', 0)"
+q "INSERT INTO event (flight, definition, level, t_start, t_end, samples) VALUES ($id1, 't', 1, 0, 1, 2)"
+run -m $MAP "$DB" $D/good.csv
+same "re-import succeeds" "$status" 0
+same "re-import keeps the flight id" "$(q "SELECT id FROM flight WHERE name = 'good'")" "$id1"
+same "re-import: no duplicate samples" "$(q "SELECT count(*) FROM sample")" "$total1"
+same "re-import keeps metadata not given again" "$(q "SELECT vehicle, tail, takeoff_mass FROM flight WHERE name = 'good'")" "Bo105|D-HXYZ|2200.0"
+same "re-import deletes the flight's events" "$(q "SELECT count(*) FROM event WHERE flight = $id1")" 0
+run -m $MAP --flight good "$DB" $D/gap.csv
+same "re-import under the same name replaces the samples" "$(q "SELECT samples, (SELECT group_concat(t, ' ') FROM sample WHERE flight = $id1) FROM flight WHERE id = $id1")" "4|0.0 1.0 30.0 31.0"
+run -m $MAP -f x "$DB" $D/good.csv $D/gap.csv
+same "--flight with two files refused" "$status|$err" "2|hfdm-import: --flight names one flight: give one file"
+
+# --- dry run, separators, schema re-run and versions
+before=$(q "SELECT count(*) FROM sample")
+run -n -m $MAP --flight dry "$DB" $D/good.csv
+same "dry run writes nothing" "$status|$(q "SELECT count(*) FROM sample")|$(q "SELECT count(*) FROM flight WHERE name = 'dry'")" "0|$before|0"
+tr ',' '\t' < $D/good.csv | sed 's/"quoted\t with a comma"/"quoted, with a comma"/' > "$TMP/tabbed.tsv"
+run -m $MAP -s tab "$DB" "$TMP/tabbed.tsv"
+same "tab separator" "$status|$(q "SELECT samples FROM flight WHERE name = 'tabbed'")" "0|10"
+before=$(q "SELECT count(*) FROM sample")
+sqlite3 -batch -bail "$DB" < sql/schema.sql
+same "schema.sql re-run on a full database is harmless" "$?|$(q "SELECT count(*) FROM sample")|$(q 'PRAGMA user_version')" "0|$before|1"
+same "schema.sql refuses a newer database" \
+     "$(sqlite3 -batch -bail "$TMP/new.db" 'PRAGMA user_version = 2' '.read sql/schema.sql' 2>&1 | sed 's/^.*: CHECK/CHECK/')" \
+     "CHECK constraint failed: hfdm_schema_newer_than_this_script (19)"
+q "PRAGMA user_version = 2"
+refused "importer refuses a newer database" 2 "hfdm-import: the database has schema version 2, newer than this program's 1" -m $MAP "$DB" $D/good.csv
+q "PRAGMA user_version = 1"
+refused "unreadable --schema" 2 "hfdm-import: $TMP/nonexistent.sql: cannot read the schema: No such file or directory" \
+    -m $MAP --schema "$TMP/nonexistent.sql" "$DB" $D/good.csv
+sqlite3 "$TMP/other.db" 'PRAGMA user_version = 1; CREATE TABLE sample(x);'
+run -m $MAP "$TMP/other.db" $D/good.csv
+same "not an hfdm database" "$status|$err" "2|hfdm-import: not an hfdm database: no such table: parameter"

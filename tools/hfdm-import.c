@@ -1,0 +1,958 @@
+/*
+** hfdm-import: loads flight recorder exports (CSV) into the hfdm schema.
+**
+**   hfdm-import -m examples/maps/generic.map flights.db flight1.csv flight2.csv
+**
+** A map names, for each export column used, the schema parameter it holds and
+** the unit it is in; values are converted with model/units.c to the unit of
+** table parameter (SI, degrees for lat/lon). Each file is one transaction:
+** a file with an error is refused whole. See --help for everything.
+*/
+#include <errno.h>
+#include <getopt.h>
+#include <math.h>
+#include <sqlite3.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+#include "csv.h"
+#include "units.h"
+
+/* The schema script, embedded at build time from sql/schema.sql. */
+static const char builtin_schema[] = {
+#include "schema_sql.h"
+};
+
+#define SCHEMA_VERSION 1
+#define MAX_PARAMS 64
+
+static const char usage_text[] =
+    "usage: hfdm-import [options] -m MAP DATABASE FILE.csv...\n"
+    "\n"
+    "Loads flight recorder exports (CSV with a header line) into the hfdm schema,\n"
+    "converting every mapped column to the unit of table parameter (SI; degrees for\n"
+    "lat and lon). Creates the schema (sql/schema.sql, built in) in a database that\n"
+    "has none. Each file is one transaction: a file with an error is refused whole,\n"
+    "with its line number, and the other files are still imported. Re-importing a\n"
+    "flight (same name) replaces its samples and deletes its detected events.\n"
+    "\n"
+    "  -m, --map FILE          the column map (required), lines\n"
+    "                              export column = parameter unit\n"
+    "                          ('#' starts a comment line). parameter is t (the time,\n"
+    "                          in s, ms, min or h), flight (a column naming the flight,\n"
+    "                          no unit) or a column of table sample, listed in table\n"
+    "                          parameter; unit is any unit name of convert_unit():\n"
+    "                          kt, ft, ft/min, deg, %, degC, hPa, inHg, lb, ...\n"
+    "  -f, --flight NAME       the flight's name (one flight per file); default: the\n"
+    "                          flight column, else the file name without directory\n"
+    "                          and extension\n"
+    "      --vehicle NAME      the vehicle of the flights (a row of table vehicle)\n"
+    "      --tail REG          registration\n"
+    "      --date ISO8601      date and time (UTC) of t = 0\n"
+    "      --origin SITE, --destination SITE\n"
+    "      --takeoff-mass KG, --landing-mass KG\n"
+    "                          flight metadata; whatever is not given keeps its\n"
+    "                          previous value when a flight is re-imported\n"
+    "      --on-duplicate=MODE samples of one flight with the same time: reject\n"
+    "                          (default), first, last, or average (the mean of the\n"
+    "                          non-NULL values; discrete parameters take the last)\n"
+    "      --on-unsorted=MODE  time going backwards: reject (default) or sort\n"
+    "  -s, --separator C       field separator: one character, or 'tab' (default ',')\n"
+    "      --schema FILE       run this schema script instead of the built-in one\n"
+    "  -n, --dry-run           read and check everything, write nothing\n"
+    "  -q, --quiet             no summary per flight\n"
+    "  -h, --help              this text\n"
+    "\n"
+    "Masked values: empty fields, NaN, NA, N/A and NULL (any case) are stored as NULL\n"
+    "and counted; so are infinities and numbers outside the parameter's range (table\n"
+    "parameter, after conversion). Refused: any other text in a mapped column, a\n"
+    "record with another number of fields than the header, a missing time or flight\n"
+    "name, a header without a column of the map, a map that does not fit the schema.\n"
+    "Gaps in time are kept as gaps. Unmapped export columns are ignored.\n"
+    "\n"
+    "Exit status: 0 every file imported, 1 some file refused, 2 usage or database error.\n";
+
+enum { DUP_REJECT, DUP_FIRST, DUP_LAST, DUP_AVERAGE };
+enum { UNSORTED_REJECT, UNSORTED_SORT };
+
+/* A parameter of the schema (a row of table parameter). */
+typedef struct {
+    char name[64];
+    const hfdm_unit *unit; /* the unit it is stored in */
+    double min, max;
+    int discrete;
+} param;
+
+/* One line of the map: an export column feeding a parameter. */
+typedef struct {
+    char *column;          /* export column name */
+    int param;             /* index into params, or COL_TIME / COL_FLIGHT */
+    const hfdm_unit *unit; /* the unit it is exported in */
+    int field;             /* index in the file's header, per file */
+    long map_line;
+} mapping;
+#define COL_TIME (-1)
+#define COL_FLIGHT (-2)
+
+typedef struct {
+    char *name;
+    long n, cap;     /* rows */
+    double *v;       /* rows of (t, values of the mapped parameters), NAN = NULL */
+    long *line;      /* the file line of each row */
+    long masked;
+    long out_of_range;
+} flight_rows;
+
+typedef struct {
+    /* options */
+    const char *map_path, *flight_name, *schema_path;
+    const char *vehicle, *tail, *date, *origin, *destination;
+    double takeoff_mass, landing_mass; /* NAN when not given */
+    int on_duplicate, on_unsorted, dry_run, quiet;
+    char sep;
+    /* schema */
+    sqlite3 *db;
+    param params[MAX_PARAMS];
+    int n_params;
+    /* map */
+    mapping *maps;
+    int n_maps;
+    int n_values;             /* mapped parameters (maps other than t and flight) */
+    int value_param[MAX_PARAMS]; /* parameter index of value k of a row */
+    const hfdm_unit *time_unit;
+} importer;
+
+static void fail(const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    fputs("hfdm-import: ", stderr);
+    vfprintf(stderr, fmt, ap);
+    fputc('\n', stderr);
+    va_end(ap);
+}
+
+/* ------------------------------------------------------------ the schema */
+
+static int exec_schema(importer *im)
+{
+    char *text = NULL;
+    const char *sql = builtin_schema;
+    if (im->schema_path) {
+        FILE *f = fopen(im->schema_path, "rb");
+        long len = -1;
+        if (f && fseek(f, 0, SEEK_END) == 0) len = ftell(f);
+        if (!f || len < 0 || fseek(f, 0, SEEK_SET) != 0 || !(text = malloc((size_t)len + 1)) ||
+            fread(text, 1, (size_t)len, f) != (size_t)len) {
+            fail("%s: cannot read the schema: %s", im->schema_path, strerror(errno));
+            if (f) fclose(f);
+            free(text);
+            return -1;
+        }
+        fclose(f);
+        text[len] = '\0';
+        sql = text;
+    }
+    char *err = NULL;
+    int rc = sqlite3_exec(im->db, sql, NULL, NULL, &err);
+    if (rc != SQLITE_OK) {
+        fail("cannot create the schema: %s", err ? err : sqlite3_errstr(rc));
+        sqlite3_exec(im->db, "ROLLBACK", NULL, NULL, NULL);
+    }
+    sqlite3_free(err);
+    free(text);
+    return rc == SQLITE_OK ? 0 : -1;
+}
+
+static int pragma_int(sqlite3 *db, const char *sql)
+{
+    sqlite3_stmt *st;
+    int v = -1;
+    if (sqlite3_prepare_v2(db, sql, -1, &st, NULL) == SQLITE_OK && sqlite3_step(st) == SQLITE_ROW)
+        v = sqlite3_column_int(st, 0);
+    sqlite3_finalize(st);
+    return v;
+}
+
+/* Creates the schema if absent, then reads table parameter. */
+static int load_schema(importer *im)
+{
+    int version = pragma_int(im->db, "PRAGMA user_version");
+    if (version < 0) {
+        fail("cannot read the database: %s", sqlite3_errmsg(im->db));
+        return -1;
+    }
+    if (version > SCHEMA_VERSION) {
+        fail("the database has schema version %d, newer than this program's %d", version,
+             SCHEMA_VERSION);
+        return -1;
+    }
+    if ((version < SCHEMA_VERSION || im->schema_path) && exec_schema(im) != 0) return -1;
+
+    sqlite3_stmt *st;
+    if (sqlite3_prepare_v2(im->db,
+                           "SELECT p.name, p.unit, p.min, p.max, p.discrete FROM parameter p"
+                           " JOIN pragma_table_info('sample') c ON c.name = p.name ORDER BY c.cid",
+                           -1, &st, NULL) != SQLITE_OK) {
+        fail("not an hfdm database: %s", sqlite3_errmsg(im->db));
+        return -1;
+    }
+    im->n_params = 0;
+    int rc;
+    while ((rc = sqlite3_step(st)) == SQLITE_ROW && im->n_params < MAX_PARAMS) {
+        param *p = &im->params[im->n_params];
+        const char *name = (const char *)sqlite3_column_text(st, 0);
+        const char *unit = (const char *)sqlite3_column_text(st, 1);
+        snprintf(p->name, sizeof p->name, "%s", name ? name : "");
+        p->unit = unit_find(unit);
+        if (!p->unit) {
+            fail("table parameter: unknown unit '%s' for '%s'", unit ? unit : "", p->name);
+            sqlite3_finalize(st);
+            return -1;
+        }
+        p->min = sqlite3_column_type(st, 2) == SQLITE_NULL ? -INFINITY : sqlite3_column_double(st, 2);
+        p->max = sqlite3_column_type(st, 3) == SQLITE_NULL ? INFINITY : sqlite3_column_double(st, 3);
+        p->discrete = sqlite3_column_int(st, 4);
+        im->n_params++;
+    }
+    sqlite3_finalize(st);
+    if (rc != SQLITE_DONE && rc != SQLITE_ROW) {
+        fail("cannot read table parameter: %s", sqlite3_errmsg(im->db));
+        return -1;
+    }
+    if (im->n_params == 0) {
+        fail("not an hfdm database: no parameter matches a column of table sample");
+        return -1;
+    }
+    return 0;
+}
+
+/* ------------------------------------------------------------ the map */
+
+static char *trim(char *s)
+{
+    while (*s == ' ' || *s == '\t') s++;
+    char *e = s + strlen(s);
+    while (e > s && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\r' || e[-1] == '\n')) e--;
+    *e = '\0';
+    return s;
+}
+
+static int find_param(const importer *im, const char *name)
+{
+    for (int i = 0; i < im->n_params; i++)
+        if (strcmp(im->params[i].name, name) == 0) return i;
+    return -1;
+}
+
+/* One map line "column = parameter [unit]"; 0, or -1 with the error printed. */
+static int parse_map_line(importer *im, char *text, long line, mapping *m)
+{
+    const char *path = im->map_path;
+    char *eq = strrchr(text, '=');
+    if (!eq) {
+        fail("%s:%ld: expected 'export column = parameter unit'", path, line);
+        return -1;
+    }
+    *eq = '\0';
+    char *column = trim(text), *rhs = trim(eq + 1);
+    char *name = strtok(rhs, " \t"), *unit = strtok(NULL, " \t"), *extra = strtok(NULL, " \t");
+    if (!*column || !name || extra) {
+        fail("%s:%ld: expected 'export column = parameter unit'", path, line);
+        return -1;
+    }
+    memset(m, 0, sizeof *m);
+    m->map_line = line;
+    if (strcmp(name, "flight") == 0) {
+        if (unit) {
+            fail("%s:%ld: the flight column takes no unit", path, line);
+            return -1;
+        }
+        m->param = COL_FLIGHT;
+    } else {
+        const hfdm_unit *want;
+        if (strcmp(name, "t") == 0) {
+            m->param = COL_TIME;
+            want = unit_si(UNIT_TIME);
+        } else if ((m->param = find_param(im, name)) >= 0) {
+            want = im->params[m->param].unit;
+        } else {
+            fail("%s:%ld: unknown parameter '%s' (see table parameter)", path, line, name);
+            return -1;
+        }
+        if (!unit) {
+            fail("%s:%ld: no unit for '%s' (for example '%s')", path, line, name, want->name);
+            return -1;
+        }
+        m->unit = unit_find(unit);
+        if (!m->unit) {
+            fail("%s:%ld: unknown unit '%s'", path, line, unit);
+            return -1;
+        }
+        if (m->unit->dim != want->dim) {
+            fail("%s:%ld: cannot convert '%s' (%s) to '%s' (%s) for '%s'", path, line, unit,
+                 unit_dimension_name(m->unit->dim), want->name, unit_dimension_name(want->dim), name);
+            return -1;
+        }
+    }
+    if (!(m->column = strdup(column))) {
+        fail("out of memory");
+        return -1;
+    }
+    return 0;
+}
+
+static int load_map(importer *im)
+{
+    FILE *f = fopen(im->map_path, "r");
+    if (!f) {
+        fail("%s: %s", im->map_path, strerror(errno));
+        return -1;
+    }
+    char buf[4096];
+    long line = 0;
+    int rc = 0, cap = 0;
+    while (rc == 0 && fgets(buf, sizeof buf, f)) {
+        line++;
+        char *s = trim(buf);
+        if (!*s || *s == '#') continue;
+        if (im->n_maps == cap) {
+            cap = cap ? 2 * cap : 32;
+            mapping *m = realloc(im->maps, (size_t)cap * sizeof *m);
+            if (!m) { fail("out of memory"); rc = -1; break; }
+            im->maps = m;
+        }
+        mapping *m = &im->maps[im->n_maps];
+        if (parse_map_line(im, s, line, m) != 0) { rc = -1; break; }
+        im->n_maps++;
+        for (int j = 0; j < im->n_maps - 1; j++) {
+            if (strcmp(im->maps[j].column, m->column) == 0) {
+                fail("%s:%ld: column '%s' is mapped twice (line %ld)", im->map_path, line,
+                     m->column, im->maps[j].map_line);
+                rc = -1;
+            } else if (im->maps[j].param == m->param) {
+                fail("%s:%ld: parameter '%s' is mapped twice (line %ld)", im->map_path, line,
+                     m->param == COL_TIME ? "t" : m->param == COL_FLIGHT ? "flight"
+                                                  : im->params[m->param].name,
+                     im->maps[j].map_line);
+                rc = -1;
+            }
+        }
+    }
+    fclose(f);
+    if (rc != 0) return -1;
+    im->n_values = 0;
+    for (int i = 0; i < im->n_maps; i++) {
+        if (im->maps[i].param == COL_TIME) im->time_unit = im->maps[i].unit;
+        else if (im->maps[i].param >= 0) im->value_param[im->n_values++] = im->maps[i].param;
+    }
+    if (!im->time_unit) {
+        fail("%s: no column is mapped to t (the time)", im->map_path);
+        return -1;
+    }
+    return 0;
+}
+
+/* ------------------------------------------------------------ one file */
+
+typedef struct {
+    const char *path;
+    flight_rows *flights;
+    int n_flights, cap;
+} file_rows;
+
+static flight_rows *flight_for(file_rows *fr, const char *name)
+{
+    for (int i = fr->n_flights - 1; i >= 0; i--)
+        if (strcmp(fr->flights[i].name, name) == 0) return &fr->flights[i];
+    if (fr->n_flights == fr->cap) {
+        int cap = fr->cap ? 2 * fr->cap : 4;
+        flight_rows *f = realloc(fr->flights, (size_t)cap * sizeof *f);
+        if (!f) return NULL;
+        fr->flights = f;
+        fr->cap = cap;
+    }
+    flight_rows *f = &fr->flights[fr->n_flights];
+    memset(f, 0, sizeof *f);
+    if (!(f->name = strdup(name))) return NULL;
+    fr->n_flights++;
+    return f;
+}
+
+static void free_rows(file_rows *fr)
+{
+    for (int i = 0; i < fr->n_flights; i++) {
+        free(fr->flights[i].name);
+        free(fr->flights[i].v);
+        free(fr->flights[i].line);
+    }
+    free(fr->flights);
+    memset(fr, 0, sizeof *fr);
+}
+
+static int is_masked_token(const char *s)
+{
+    /* Most fields are numbers: only "" and words starting with n mask. */
+    if (*s != '\0' && *s != 'n' && *s != 'N') return 0;
+    static const char *const tokens[] = {"", "nan", "na", "n/a", "null"};
+    for (size_t i = 0; i < sizeof tokens / sizeof tokens[0]; i++)
+        if (strcasecmp(s, tokens[i]) == 0) return 1;
+    return 0;
+}
+
+/* A field as a number: 1 and *x set, 0 for a masked token, -1 for other text. */
+static int parse_number(const char *s, double *x)
+{
+    if (is_masked_token(s)) return 0;
+    char *end;
+    errno = 0;
+    *x = strtod(s, &end);
+    if (end == s || *end != '\0') return -1;
+    return 1;
+}
+
+/* The default flight name: the file name without directory and extension. */
+static char *base_name(const char *path)
+{
+    const char *b = strrchr(path, '/');
+    b = b ? b + 1 : path;
+    char *s = strdup(b);
+    if (s) {
+        char *dot = strrchr(s, '.');
+        if (dot && dot != s) *dot = '\0';
+    }
+    return s;
+}
+
+/* Finds each mapped column in the header. */
+static int bind_header(importer *im, const char *path, csv_reader *r)
+{
+    for (int i = 0; i < r->n_field; i++)
+        for (int j = 0; j < i; j++)
+            if (r->field[i][0] && strcmp(r->field[i], r->field[j]) == 0) {
+                for (int k = 0; k < im->n_maps; k++)
+                    if (strcmp(im->maps[k].column, r->field[i]) == 0) {
+                        fail("%s:%ld: bad header: column '%s' appears twice", path, r->line,
+                             r->field[i]);
+                        return -1;
+                    }
+            }
+    for (int k = 0; k < im->n_maps; k++) {
+        im->maps[k].field = -1;
+        for (int i = 0; i < r->n_field; i++)
+            if (strcmp(im->maps[k].column, r->field[i]) == 0) im->maps[k].field = i;
+        if (im->maps[k].field < 0) {
+            fail("%s:%ld: bad header: no column '%s' (map line %ld)", path, r->line,
+                 im->maps[k].column, im->maps[k].map_line);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+/* Converts one data record into a row of its flight. */
+static int read_record(importer *im, file_rows *fr, csv_reader *r, int n_header, const char *default_flight)
+{
+    const char *path = fr->path;
+    if (r->n_field != n_header) {
+        fail("%s:%ld: %d fields, the header has %d", path, r->line, r->n_field, n_header);
+        return -1;
+    }
+    const char *flight = default_flight;
+    double row[MAX_PARAMS + 1];
+    int k = 0;
+    long masked = 0, out_of_range = 0;
+    for (int i = 0; i < im->n_maps; i++) {
+        const mapping *m = &im->maps[i];
+        const char *s = r->field[m->field];
+        if (m->param == COL_FLIGHT) {
+            if (!im->flight_name) flight = s;
+            if (!*flight) {
+                fail("%s:%ld: no flight name in column '%s'", path, r->line, m->column);
+                return -1;
+            }
+            continue;
+        }
+        double x, y;
+        int got = parse_number(s, &x);
+        if (got < 0) {
+            fail("%s:%ld: column '%s': not a number: '%s'", path, r->line, m->column, s);
+            return -1;
+        }
+        const hfdm_unit *to = m->param == COL_TIME ? unit_si(UNIT_TIME) : im->params[m->param].unit;
+        int ok = got > 0 && unit_convert(x, m->unit, to, &y) == UNIT_OK;
+        if (m->param == COL_TIME) {
+            if (!ok) {
+                fail("%s:%ld: column '%s': missing or invalid time '%s'", path, r->line, m->column, s);
+                return -1;
+            }
+            row[0] = y;
+            continue;
+        }
+        const param *p = &im->params[m->param];
+        if (got == 0) {
+            masked++;
+            y = NAN;
+        } else if (!ok || !(y >= p->min && y <= p->max)) {
+            out_of_range++;
+            y = NAN;
+        }
+        row[1 + k++] = y;
+    }
+    flight_rows *f = flight_for(fr, flight);
+    if (!f) return -2;
+    if (f->n == f->cap) {
+        long cap = f->cap ? 2 * f->cap : 1024;
+        double *v = realloc(f->v, (size_t)cap * (size_t)(1 + im->n_values) * sizeof *v);
+        if (!v) return -2;
+        f->v = v;
+        long *l = realloc(f->line, (size_t)cap * sizeof *l);
+        if (!l) return -2;
+        f->line = l;
+        f->cap = cap;
+    }
+    memcpy(f->v + f->n * (1 + im->n_values), row, (size_t)(1 + im->n_values) * sizeof *row);
+    f->line[f->n++] = r->line;
+    f->masked += masked + out_of_range;
+    f->out_of_range += out_of_range;
+    return 0;
+}
+
+static int read_file(importer *im, file_rows *fr)
+{
+    char err[256];
+    csv_reader r;
+    if (csv_open(&r, fr->path, im->sep, err, sizeof err) != 0) {
+        fail("%s", err);
+        return -1;
+    }
+    int rc = csv_next(&r, err, sizeof err);
+    while (rc == 1 && r.n_field == 1 && r.field[0][0] == '\0') rc = csv_next(&r, err, sizeof err);
+    if (rc == 0) fail("%s: empty file (no header)", fr->path);
+    else if (rc == -1) fail("%s:%ld: %s", fr->path, r.line, err);
+    else if (rc == -2) fail("out of memory");
+    if (rc != 1 || bind_header(im, fr->path, &r) != 0) {
+        csv_close(&r);
+        return -1;
+    }
+    int n_header = r.n_field;
+    char *default_flight = im->flight_name ? strdup(im->flight_name) : base_name(fr->path);
+    rc = default_flight ? 0 : -2;
+    while (rc == 0) {
+        int got = csv_next(&r, err, sizeof err);
+        if (got == 0) break;
+        if (got == -1) {
+            fail("%s:%ld: %s", fr->path, r.line, err);
+            rc = -1;
+        } else if (got == -2) {
+            rc = -2;
+        } else if (!(r.n_field == 1 && r.field[0][0] == '\0')) { /* skip blank lines */
+            rc = read_record(im, fr, &r, n_header, default_flight);
+        }
+    }
+    if (rc == -2) fail("out of memory");
+    if (rc == 0 && fr->n_flights == 0) {
+        fail("%s: no data after the header", fr->path);
+        rc = -1;
+    }
+    free(default_flight);
+    csv_close(&r);
+    return rc == 0 ? 0 : -1;
+}
+
+/* ------------------------------------------------------------ ordering */
+
+typedef struct {
+    double t;
+    long row;
+} time_key;
+
+static int by_time(const void *a, const void *b)
+{
+    const time_key *x = a, *y = b;
+    if (x->t != y->t) return x->t < y->t ? -1 : 1;
+    return (x->row > y->row) - (x->row < y->row); /* stable: file order among equals */
+}
+
+/* Sorts the rows of a flight by time (stable), if allowed. */
+static int order_rows(importer *im, const char *path, flight_rows *f, long *sorted)
+{
+    int w = 1 + im->n_values;
+    *sorted = 0;
+    long first_back = -1;
+    for (long i = 1; i < f->n && first_back < 0; i++)
+        if (f->v[i * w] < f->v[(i - 1) * w]) first_back = i;
+    if (first_back < 0) return 0;
+    if (im->on_unsorted == UNSORTED_REJECT) {
+        fail("%s:%ld: time %.10g is before the previous sample's %.10g (flight '%s');"
+             " use --on-unsorted=sort",
+             path, f->line[first_back], f->v[first_back * w], f->v[(first_back - 1) * w], f->name);
+        return -1;
+    }
+    time_key *key = malloc((size_t)f->n * sizeof *key);
+    double *v = malloc((size_t)f->n * (size_t)w * sizeof *v);
+    long *line = malloc((size_t)f->n * sizeof *line);
+    if (!key || !v || !line) {
+        free(key), free(v), free(line);
+        fail("out of memory");
+        return -1;
+    }
+    for (long i = 0; i < f->n; i++) key[i] = (time_key){f->v[i * w], i};
+    qsort(key, (size_t)f->n, sizeof *key, by_time);
+    for (long i = 0; i < f->n; i++) {
+        memcpy(v + i * w, f->v + key[i].row * w, (size_t)w * sizeof *v);
+        line[i] = f->line[key[i].row];
+        if (key[i].row != i) (*sorted)++;
+    }
+    free(key);
+    free(f->v);
+    free(f->line);
+    f->v = v;
+    f->line = line;
+    return 0;
+}
+
+/* Merges the rows of equal time according to --on-duplicate. */
+static int merge_duplicates(importer *im, const char *path, flight_rows *f, long *merged)
+{
+    int w = 1 + im->n_values;
+    long out = 0;
+    *merged = 0;
+    for (long i = 0; i < f->n;) {
+        long j = i + 1;
+        while (j < f->n && f->v[j * w] == f->v[i * w]) j++;
+        if (j - i > 1 && im->on_duplicate == DUP_REJECT) {
+            fail("%s:%ld: duplicate time %.10g (flight '%s', also at line %ld);"
+                 " use --on-duplicate=first|last|average",
+                 path, f->line[i + 1], f->v[i * w], f->name, f->line[i]);
+            return -1;
+        }
+        double *dst = f->v + out * w;
+        if (j - i == 1 || im->on_duplicate == DUP_FIRST) {
+            memmove(dst, f->v + i * w, (size_t)w * sizeof *dst);
+        } else if (im->on_duplicate == DUP_LAST) {
+            memmove(dst, f->v + (j - 1) * w, (size_t)w * sizeof *dst);
+        } else {
+            double t = f->v[i * w];
+            for (int k = 0; k < im->n_values; k++) {
+                double sum = 0, last = NAN;
+                int n = 0;
+                for (long r = i; r < j; r++) {
+                    double x = f->v[r * w + 1 + k];
+                    if (isnan(x)) continue;
+                    sum += x, n++, last = x;
+                }
+                dst[1 + k] = im->params[im->value_param[k]].discrete ? last : n ? sum / n : NAN;
+            }
+            dst[0] = t;
+        }
+        f->line[out] = f->line[i];
+        *merged += j - i - 1;
+        out++;
+        i = j;
+    }
+    f->n = out;
+    return 0;
+}
+
+/* ------------------------------------------------------------ the database */
+
+static int exec(sqlite3 *db, const char *sql)
+{
+    char *err = NULL;
+    int rc = sqlite3_exec(db, sql, NULL, NULL, &err);
+    if (rc != SQLITE_OK) fail("%s", err ? err : sqlite3_errstr(rc));
+    sqlite3_free(err);
+    return rc == SQLITE_OK ? 0 : -1;
+}
+
+static void bind_text_or_null(sqlite3_stmt *st, int i, const char *s)
+{
+    if (s) sqlite3_bind_text(st, i, s, -1, SQLITE_STATIC);
+    else sqlite3_bind_null(st, i);
+}
+
+static void bind_double_or_null(sqlite3_stmt *st, int i, double x)
+{
+    if (isnan(x)) sqlite3_bind_null(st, i);
+    else sqlite3_bind_double(st, i, x);
+}
+
+/* Creates or updates the flight row; its id in *id. */
+static int upsert_flight(importer *im, const char *path, const flight_rows *f, sqlite3_int64 *id)
+{
+    static const char sql[] =
+        "INSERT INTO flight (name, vehicle, tail, date, origin, destination, takeoff_mass,"
+        " landing_mass, t_first, t_last, samples, masked, source)"
+        " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13)"
+        " ON CONFLICT (name) DO UPDATE SET"
+        " vehicle = coalesce(excluded.vehicle, vehicle), tail = coalesce(excluded.tail, tail),"
+        " date = coalesce(excluded.date, date), origin = coalesce(excluded.origin, origin),"
+        " destination = coalesce(excluded.destination, destination),"
+        " takeoff_mass = coalesce(excluded.takeoff_mass, takeoff_mass),"
+        " landing_mass = coalesce(excluded.landing_mass, landing_mass),"
+        " t_first = excluded.t_first, t_last = excluded.t_last, samples = excluded.samples,"
+        " masked = excluded.masked, source = excluded.source,"
+        " imported_at = strftime('%Y-%m-%dT%H:%M:%SZ', 'now')"
+        " RETURNING id";
+    sqlite3_stmt *st;
+    if (sqlite3_prepare_v2(im->db, sql, -1, &st, NULL) != SQLITE_OK) {
+        fail("%s", sqlite3_errmsg(im->db));
+        return -1;
+    }
+    int w = 1 + im->n_values;
+    sqlite3_bind_text(st, 1, f->name, -1, SQLITE_STATIC);
+    bind_text_or_null(st, 2, im->vehicle);
+    bind_text_or_null(st, 3, im->tail);
+    bind_text_or_null(st, 4, im->date);
+    bind_text_or_null(st, 5, im->origin);
+    bind_text_or_null(st, 6, im->destination);
+    bind_double_or_null(st, 7, im->takeoff_mass);
+    bind_double_or_null(st, 8, im->landing_mass);
+    sqlite3_bind_double(st, 9, f->v[0]);
+    sqlite3_bind_double(st, 10, f->v[(f->n - 1) * w]);
+    sqlite3_bind_int64(st, 11, f->n);
+    sqlite3_bind_int64(st, 12, f->masked);
+    sqlite3_bind_text(st, 13, path, -1, SQLITE_STATIC);
+    int rc = sqlite3_step(st);
+    if (rc == SQLITE_ROW) *id = sqlite3_column_int64(st, 0);
+    else fail("flight '%s': %s", f->name, sqlite3_errmsg(im->db));
+    sqlite3_finalize(st);
+    return rc == SQLITE_ROW ? 0 : -1;
+}
+
+static int delete_flight_rows(sqlite3 *db, sqlite3_int64 id)
+{
+    static const char *const sql[] = {"DELETE FROM event WHERE flight = ?1",
+                                      "DELETE FROM sample WHERE flight = ?1"};
+    for (size_t i = 0; i < sizeof sql / sizeof sql[0]; i++) {
+        sqlite3_stmt *st;
+        if (sqlite3_prepare_v2(db, sql[i], -1, &st, NULL) != SQLITE_OK) {
+            fail("%s", sqlite3_errmsg(db));
+            return -1;
+        }
+        sqlite3_bind_int64(st, 1, id);
+        int rc = sqlite3_step(st);
+        sqlite3_finalize(st);
+        if (rc != SQLITE_DONE) {
+            fail("%s", sqlite3_errmsg(db));
+            return -1;
+        }
+    }
+    return 0;
+}
+
+/* The INSERT for the mapped columns: (flight, t, mapped...). */
+static sqlite3_stmt *prepare_insert(importer *im)
+{
+    size_t cap = 64 + (size_t)im->n_values * 80;
+    char *sql = malloc(cap);
+    if (!sql) return NULL;
+    size_t n = (size_t)snprintf(sql, cap, "INSERT INTO sample (flight, t");
+    for (int k = 0; k < im->n_values; k++)
+        n += (size_t)snprintf(sql + n, cap - n, ", \"%s\"", im->params[im->value_param[k]].name);
+    n += (size_t)snprintf(sql + n, cap - n, ") VALUES (?, ?");
+    for (int k = 0; k < im->n_values; k++) n += (size_t)snprintf(sql + n, cap - n, ", ?");
+    snprintf(sql + n, cap - n, ")");
+    sqlite3_stmt *st = NULL;
+    if (sqlite3_prepare_v2(im->db, sql, -1, &st, NULL) != SQLITE_OK)
+        fail("%s", sqlite3_errmsg(im->db));
+    free(sql);
+    return st;
+}
+
+static int insert_rows(importer *im, sqlite3_stmt *st, sqlite3_int64 id, const flight_rows *f)
+{
+    int w = 1 + im->n_values;
+    for (long i = 0; i < f->n; i++) {
+        const double *row = f->v + i * w;
+        sqlite3_bind_int64(st, 1, id);
+        for (int k = 0; k < w; k++) bind_double_or_null(st, 2 + k, row[k]);
+        if (sqlite3_step(st) != SQLITE_DONE) {
+            fail("flight '%s', line %ld: %s", f->name, f->line[i], sqlite3_errmsg(im->db));
+            sqlite3_reset(st);
+            return -1;
+        }
+        sqlite3_reset(st);
+    }
+    return 0;
+}
+
+static int vehicle_exists(sqlite3 *db, const char *name)
+{
+    sqlite3_stmt *st;
+    int found = 0;
+    if (sqlite3_prepare_v2(db, "SELECT 1 FROM vehicle WHERE vehicle = ?", -1, &st, NULL) == SQLITE_OK) {
+        sqlite3_bind_text(st, 1, name, -1, SQLITE_STATIC);
+        found = sqlite3_step(st) == SQLITE_ROW;
+    }
+    sqlite3_finalize(st);
+    return found;
+}
+
+/* Reads, checks and stores one file in one transaction; 0 or -1. */
+static int import_file(importer *im, const char *path)
+{
+    file_rows fr = {.path = path};
+    int rc = read_file(im, &fr);
+    long sorted[fr.n_flights ? fr.n_flights : 1], merged[fr.n_flights ? fr.n_flights : 1];
+    for (int i = 0; rc == 0 && i < fr.n_flights; i++) {
+        rc = order_rows(im, path, &fr.flights[i], &sorted[i]);
+        if (rc == 0) rc = merge_duplicates(im, path, &fr.flights[i], &merged[i]);
+    }
+    if (rc != 0) {
+        fail("%s: refused, nothing imported", path);
+        free_rows(&fr);
+        return -1;
+    }
+    sqlite3_stmt *ins = NULL;
+    rc = exec(im->db, "BEGIN IMMEDIATE");
+    if (rc == 0 && !(ins = prepare_insert(im))) rc = -1;
+    for (int i = 0; rc == 0 && i < fr.n_flights; i++) {
+        sqlite3_int64 id;
+        rc = upsert_flight(im, path, &fr.flights[i], &id);
+        if (rc == 0) rc = delete_flight_rows(im->db, id);
+        if (rc == 0) rc = insert_rows(im, ins, id, &fr.flights[i]);
+    }
+    sqlite3_finalize(ins);
+    if (rc == 0 && !im->dry_run) rc = exec(im->db, "COMMIT");
+    if (rc != 0 || im->dry_run) sqlite3_exec(im->db, "ROLLBACK", NULL, NULL, NULL);
+    if (rc != 0) fail("%s: refused, nothing imported", path);
+    else if (!im->quiet)
+        for (int i = 0; i < fr.n_flights; i++) {
+            const flight_rows *f = &fr.flights[i];
+            printf("%s: flight '%s': %ld samples, t %.10g to %.10g s, %ld masked values"
+                   " (%ld blank or NaN, %ld out of range), %ld duplicates merged,"
+                   " %ld rows reordered%s\n",
+                   path, f->name, f->n, f->v[0], f->v[(f->n - 1) * (1 + im->n_values)], f->masked,
+                   f->masked - f->out_of_range, f->out_of_range, merged[i], sorted[i],
+                   im->dry_run ? " (dry run)" : "");
+        }
+    free_rows(&fr);
+    return rc;
+}
+
+/* ------------------------------------------------------------ main */
+
+static int parse_mode(const char *arg, const char *const *names, int n, int *out)
+{
+    for (int i = 0; i < n; i++)
+        if (strcmp(arg, names[i]) == 0) {
+            *out = i;
+            return 0;
+        }
+    return -1;
+}
+
+static int parse_mass(const char *arg, double *out)
+{
+    char *end;
+    *out = strtod(arg, &end);
+    return end != arg && *end == '\0' && *out > 0 && isfinite(*out) ? 0 : -1;
+}
+
+int main(int argc, char **argv)
+{
+    enum { O_VEHICLE = 256, O_TAIL, O_DATE, O_ORIGIN, O_DEST, O_TOM, O_LDM, O_DUP, O_UNSORTED, O_SCHEMA };
+    static const struct option options[] = {
+        {"map", required_argument, NULL, 'm'},
+        {"flight", required_argument, NULL, 'f'},
+        {"vehicle", required_argument, NULL, O_VEHICLE},
+        {"tail", required_argument, NULL, O_TAIL},
+        {"date", required_argument, NULL, O_DATE},
+        {"origin", required_argument, NULL, O_ORIGIN},
+        {"destination", required_argument, NULL, O_DEST},
+        {"takeoff-mass", required_argument, NULL, O_TOM},
+        {"landing-mass", required_argument, NULL, O_LDM},
+        {"on-duplicate", required_argument, NULL, O_DUP},
+        {"on-unsorted", required_argument, NULL, O_UNSORTED},
+        {"separator", required_argument, NULL, 's'},
+        {"schema", required_argument, NULL, O_SCHEMA},
+        {"dry-run", no_argument, NULL, 'n'},
+        {"quiet", no_argument, NULL, 'q'},
+        {"help", no_argument, NULL, 'h'},
+        {NULL, 0, NULL, 0},
+    };
+    static const char *const dup_modes[] = {"reject", "first", "last", "average"};
+    static const char *const unsorted_modes[] = {"reject", "sort"};
+    importer im = {.sep = ',', .takeoff_mass = NAN, .landing_mass = NAN};
+    int c;
+    opterr = 0;
+    while ((c = getopt_long(argc, argv, "m:f:s:nqh", options, NULL)) != -1) {
+        switch (c) {
+        case 'm': im.map_path = optarg; break;
+        case 'f': im.flight_name = optarg; break;
+        case O_VEHICLE: im.vehicle = optarg; break;
+        case O_TAIL: im.tail = optarg; break;
+        case O_DATE: im.date = optarg; break;
+        case O_ORIGIN: im.origin = optarg; break;
+        case O_DEST: im.destination = optarg; break;
+        case O_SCHEMA: im.schema_path = optarg; break;
+        case 'n': im.dry_run = 1; break;
+        case 'q': im.quiet = 1; break;
+        case 'h': fputs(usage_text, stdout); return 0;
+        case O_TOM:
+        case O_LDM:
+            if (parse_mass(optarg, c == O_TOM ? &im.takeoff_mass : &im.landing_mass) != 0) {
+                fail("--%s: not a mass in kg: '%s'", c == O_TOM ? "takeoff-mass" : "landing-mass", optarg);
+                return 2;
+            }
+            break;
+        case O_DUP:
+            if (parse_mode(optarg, dup_modes, 4, &im.on_duplicate) != 0) {
+                fail("--on-duplicate: '%s' is not reject, first, last or average", optarg);
+                return 2;
+            }
+            break;
+        case O_UNSORTED:
+            if (parse_mode(optarg, unsorted_modes, 2, &im.on_unsorted) != 0) {
+                fail("--on-unsorted: '%s' is not reject or sort", optarg);
+                return 2;
+            }
+            break;
+        case 's':
+            if (strcmp(optarg, "tab") == 0 || strcmp(optarg, "\\t") == 0) im.sep = '\t';
+            else if (strlen(optarg) == 1 && optarg[0] != '"' && optarg[0] != '\n') im.sep = optarg[0];
+            else {
+                fail("--separator: one character or 'tab', not '%s'", optarg);
+                return 2;
+            }
+            break;
+        default:
+            fail("unknown or incomplete option '%s' (see --help)", argv[optind - 1]);
+            return 2;
+        }
+    }
+    if (!im.map_path || argc - optind < 2) {
+        fail("%s (see --help)", !im.map_path ? "no map (-m MAP)" : "need a database and at least one file");
+        return 2;
+    }
+    if (im.flight_name && argc - optind > 2) {
+        fail("--flight names one flight: give one file");
+        return 2;
+    }
+    const char *db_path = argv[optind++];
+    if (sqlite3_open_v2(db_path, &im.db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, NULL) != SQLITE_OK) {
+        fail("%s: %s", db_path, sqlite3_errmsg(im.db));
+        sqlite3_close(im.db);
+        return 2;
+    }
+    int status = 0;
+    sqlite3_busy_timeout(im.db, 5000);
+    if (exec(im.db, "PRAGMA foreign_keys = ON") != 0 || load_schema(&im) != 0 || load_map(&im) != 0) {
+        status = 2;
+    } else if (im.vehicle && !vehicle_exists(im.db, im.vehicle)) {
+        fail("unknown vehicle '%s' (not in table vehicle)", im.vehicle);
+        status = 2;
+    } else {
+        for (int i = optind; i < argc; i++)
+            if (import_file(&im, argv[i]) != 0) status = 1;
+    }
+    for (int i = 0; i < im.n_maps; i++) free(im.maps[i].column);
+    free(im.maps);
+    sqlite3_close(im.db);
+    return status;
+}
