@@ -137,13 +137,23 @@ CREATE TABLE IF NOT EXISTS sample (
 -- What counts as an event: a quantity of event_sample compared with a
 -- threshold for at least min_duration seconds (EASA: operator- and
 -- type-specific limits, several levels). Thresholds live here so that they
--- can change without re-importing anything.
+-- can change without re-importing anything. Quantities (SI):
+--   vrs_margin       m/s, distance to Johnson's VRS region scaled by vh, < 0 inside
+--   vrs_margin_norm  the same in units of vh (0.2: the "risk" band of open FDM systems)
+--   in_vrs           1 inside the VRS region, else 0
+--   descent_rate     m/s, minus the vertical speed
+--   vx, ias, ground_speed   m/s (vx: air-relative horizontal speed of sample_air)
+--   height           m above ground (sample_phase)
+--   pitch, roll, abs_pitch, abs_roll          rad
+--   yaw_rate, abs_yaw_rate                    rad/s
+--   nz, rotor_speed, torque                   ratios (1 = 100 %)
 CREATE TABLE IF NOT EXISTS event_definition (
     name          TEXT PRIMARY KEY,
     description   TEXT,
     quantity      TEXT NOT NULL CHECK (quantity IN (
                       'vrs_margin', 'vrs_margin_norm', 'in_vrs', 'descent_rate', 'vx', 'ias',
-                      'height', 'pitch', 'roll', 'yaw_rate', 'nz', 'rotor_speed', 'torque')),
+                      'ground_speed', 'height', 'pitch', 'abs_pitch', 'roll', 'abs_roll',
+                      'yaw_rate', 'abs_yaw_rate', 'nz', 'rotor_speed', 'torque')),
     comparison    TEXT NOT NULL CHECK (comparison IN ('<', '<=', '>', '>=')),
     threshold     REAL NOT NULL,           -- in the quantity's SI unit
     min_duration  REAL NOT NULL DEFAULT 0 CHECK (min_duration >= 0),  -- s
@@ -307,10 +317,14 @@ FROM (SELECT e.name AS definition, e.comparison, e.threshold, e.level, e.min_dur
                  WHEN 'descent_rate' THEN -d.vz
                  WHEN 'vx' THEN d.vx
                  WHEN 'ias' THEN d.ias
+                 WHEN 'ground_speed' THEN d.ground_speed
                  WHEN 'height' THEN d.height
                  WHEN 'pitch' THEN d.pitch
+                 WHEN 'abs_pitch' THEN abs(d.pitch)
                  WHEN 'roll' THEN d.roll
+                 WHEN 'abs_roll' THEN abs(d.roll)
                  WHEN 'yaw_rate' THEN d.r
+                 WHEN 'abs_yaw_rate' THEN abs(d.r)
                  WHEN 'nz' THEN d.nz
                  WHEN 'rotor_speed' THEN d.rotor_speed
                  WHEN 'torque' THEN d.torque

@@ -90,6 +90,12 @@ same "customary view gives the export back" \
      "$(q "SELECT round(ias_kt, 9), round(vertical_speed_fpm, 9), round(pressure_altitude_ft, 9), round(roll_deg, 9) FROM sample_customary WHERE t = 5")" \
      "15.0|900.0|1950.0|-1.5"
 
+same "plain views need no extension" \
+     "$(q "SELECT group_concat(phase, ' ') FROM (SELECT phase FROM sample_phase ORDER BY t)")|$(q "SELECT samples, duration, round(max_height_agl, 4) FROM flight_summary")" \
+     "ground ground hover hover hover airborne airborne airborne airborne airborne|10|9.0|54.5592"
+same "extension views need the extension" "$(q "SELECT vh FROM sample_air" 2>&1)" \
+     "Error: in prepare, no such function: isa_density"
+
 # --- masked values: blank, NaN, NA, N/A, NULL; out of range (incl. below 0 K, inf, WOW 2)
 run -m $MAP "$DB" $D/masked.csv
 same "masked.csv imported" "$status" 0
