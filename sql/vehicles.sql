@@ -1,0 +1,16 @@
+-- vehicles.sql: example vehicles (sqlite3 flights.db < sql/vehicles.sql).
+--
+-- Rotor data from reference/helicopter-data.md (Padfield Table 4B.1 for the
+-- Bo105; NASA CR-166309 for the UH-60A; the R22 flight manual). Empty and
+-- maximum gross masses are the manufacturers' published figures, rounded;
+-- they only matter when no mass is recorded (the NGAFID quarter rule of
+-- sample_air). An operator replaces these with its own airframes' figures.
+INSERT INTO vehicle (vehicle, description, rotor_radius, blades, rotor_speed, empty_mass,
+                     max_gross_mass, gear, source) VALUES
+    ('Bo105', 'MBB Bo105 (hingeless, 4 blades)', 4.91, 4, 44.4, 1276, 2500, 'skids',
+     'R, blades, Nr: Padfield Table 4B.1; masses: manufacturer, approximate'),
+    ('R22', 'Robinson R22 (teetering, 2 blades)', 3.835, 2, 53.36, 389, 621, 'skids',
+     'R (7.67 m diameter), Nr (212.8 m/s tip speed at 104 %), max gross: R22 flight manual; empty mass approximate'),
+    ('UH-60A', 'Sikorsky UH-60A (articulated, 4 blades)', 8.178, 4, 27.0, 4819, 9185, 'wheels',
+     'R, blades, Nr: NASA CR-166309; masses: manufacturer, approximate')
+ON CONFLICT (vehicle) DO NOTHING;
