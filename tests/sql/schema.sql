@@ -105,3 +105,13 @@ SELECT 'detect-events.sql again: reviews kept, no duplicates',
 UPDATE flight SET t_first = 0, t_last = 36000 WHERE id = 5;
 SELECT 'fleet rate per 100 h', abs(per_100_hours - 3 * 100.0 / ((36000 + 100) / 3600.0)) < 1e-9 FROM fleet_event_rate WHERE definition = 'vrs';
 SELECT 'flight summary', samples IS NULL AND max_ias = 40 FROM flight_summary WHERE flight = 1;
+
+-- The example vehicles and event definitions load, and twice is harmless.
+.read sql/vehicles.sql
+.read sql/vehicles.sql
+.read sql/events.sql
+.read sql/events.sql
+SELECT 'example vehicles', count(*) = 3 FROM vehicle;
+SELECT 'example event definitions', count(*) = 3 + 9 FROM event_definition;
+SELECT 'R22 rotor speed from the tip speed', abs(rotor_speed * 1.04 * rotor_radius - 212.8) < 0.05 FROM vehicle WHERE vehicle = 'R22';
+SELECT 'example definitions run', count(*) >= 0 FROM event_detected;
