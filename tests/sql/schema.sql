@@ -112,6 +112,6 @@ SELECT 'flight summary', samples IS NULL AND max_ias = 40 FROM flight_summary WH
 .read sql/events.sql
 .read sql/events.sql
 SELECT 'example vehicles', count(*) = 3 FROM vehicle;
-SELECT 'example event definitions', count(*) = 3 + 9 FROM event_definition;
+SELECT 'example event definitions (vrs defined already)', count(*) = 3 + 9 - 1 FROM event_definition;
 SELECT 'R22 rotor speed from the tip speed', abs(rotor_speed * 1.04 * rotor_radius - 212.8) < 0.05 FROM vehicle WHERE vehicle = 'R22';
 SELECT 'example definitions run', count(*) >= 0 FROM event_detected;
