@@ -146,6 +146,21 @@ refused "error in the second flight of a file: nothing of the first" 1 \
     "hfdm-import: $D/multi_bad.csv:5: column 'IAS (kt)': not a number: '12kt'" -m $D/maps/multi.map "$DB" $D/multi_bad.csv
 same "no flight of the refused file" "$(q "SELECT count(*) FROM flight WHERE name IN ('C1', 'C2')")" 0
 
+printf 'Time (s),IAS (kt)\n0,1\n1,2"x\n' > "$TMP/quote_inside.csv"
+printf 'Time (s),IAS (kt)\n0,"1" x\n' > "$TMP/after_quote.csv"
+printf 'Time (s),IAS (kt)\n\n' > "$TMP/header_only.csv"
+printf 'Time (s),IAS (kt),IAS (kt)\n0,1,2\n' > "$TMP/dup_header.csv"
+printf 'Time (s) = t s\nIAS (kt) = ias kt\n' > "$TMP/small.map"
+refused "quote inside an unquoted field" 1 "hfdm-import: $TMP/quote_inside.csv:3: quote inside an unquoted field" -m "$TMP/small.map" "$DB" "$TMP/quote_inside.csv"
+refused "text after a closing quote" 1 "hfdm-import: $TMP/after_quote.csv:2: text after a closing quote" -m "$TMP/small.map" "$DB" "$TMP/after_quote.csv"
+refused "header only" 1 "hfdm-import: $TMP/header_only.csv: no data after the header" -m "$TMP/small.map" "$DB" "$TMP/header_only.csv"
+refused "mapped column twice in the header" 1 "hfdm-import: $TMP/dup_header.csv:1: bad header: column 'IAS (kt)' appears twice" -m "$TMP/small.map" "$DB" "$TMP/dup_header.csv"
+printf '\xef\xbb\xbfTime (s),"IAS (kt)", Other \r\n0,1,a\r\n1, 2 ,"b\r\nc"\r\n2,"3",\r\n' > "$TMP/crlf.csv"
+run -m "$TMP/small.map" "$DB" "$TMP/crlf.csv"
+same "BOM, CRLF, quotes, spaces, line break in a field" \
+     "$status|$(q "SELECT group_concat(t || ':' || round(ias * 3600 / 1852), ' ') FROM sample WHERE flight = (SELECT id FROM flight WHERE name = 'crlf')")" \
+     "0|0.0:1.0 1.0:2.0 2.0:3.0"
+
 # --- wrong maps: usage errors, nothing read
 refused "unknown parameter" 2 "hfdm-import: $D/maps/bad_param.map:2: unknown parameter 'airspeed' (see table parameter)" -m $D/maps/bad_param.map "$DB" $D/good.csv
 refused "unknown unit" 2 "hfdm-import: $D/maps/bad_unit.map:2: unknown unit 'furlong/fortnight'" -m $D/maps/bad_unit.map "$DB" $D/good.csv
@@ -154,6 +169,10 @@ refused "no time column" 2 "hfdm-import: $D/maps/no_time.map: no column is mappe
 refused "map syntax" 2 "hfdm-import: $D/maps/syntax.map:2: expected 'export column = parameter unit'" -m $D/maps/syntax.map "$DB" $D/good.csv
 refused "parameter mapped twice" 2 "hfdm-import: $D/maps/twice.map:3: parameter 'ias' is mapped twice (line 2)" -m $D/maps/twice.map "$DB" $D/good.csv
 refused "no unit" 2 "hfdm-import: $D/maps/no_unit.map:2: no unit for 'ias' (for example 'm/s')" -m $D/maps/no_unit.map "$DB" $D/good.csv
+printf 'Time (s) = t s\nFlight = flight kt\n' > "$TMP/flight_unit.map"
+refused "flight column with a unit" 2 "hfdm-import: $TMP/flight_unit.map:2: the flight column takes no unit" -m "$TMP/flight_unit.map" "$DB" $D/good.csv
+printf 'Time (s) = t s\nIAS (kt) = ias kt\nIAS (kt) = tas kt\n' > "$TMP/col_twice.map"
+refused "column mapped twice" 2 "hfdm-import: $TMP/col_twice.map:3: column 'IAS (kt)' is mapped twice (line 2)" -m "$TMP/col_twice.map" "$DB" $D/good.csv
 refused "unknown vehicle" 2 "hfdm-import: unknown vehicle 'Bo106' (not in table vehicle)" -m $MAP --vehicle Bo106 "$DB" $D/good.csv
 
 # --- several flights in one file (flight column), files independent of each other
