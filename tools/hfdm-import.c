@@ -41,10 +41,11 @@ static const char usage_text[] =
     "\n"
     "  -m, --map FILE          the column map (required), lines\n"
     "                              export column = parameter unit\n"
-    "                          ('#' starts a comment line). parameter is t (the time,\n"
-    "                          in s, ms, min or h), flight (a column naming the flight,\n"
-    "                          no unit) or a column of table sample, listed in table\n"
-    "                          parameter; unit is any unit name of convert_unit():\n"
+    "                          ('#' starts a comment line). parameter is t (the time:\n"
+    "                          s, ms, min, h, or hh:mm:ss[.fff] for a time of day),\n"
+    "                          flight (a column naming the flight, no unit) or a\n"
+    "                          column of table sample, listed in table parameter;\n"
+    "                          unit is any unit name of convert_unit():\n"
     "                          kt, ft, ft/min, deg, %, degC, hPa, inHg, lb, ...\n"
     "  -f, --flight NAME       the flight's name (one flight per file); default: the\n"
     "                          flight column, else the file name without directory\n"
@@ -92,6 +93,7 @@ typedef struct {
     int param;             /* index into params, or COL_TIME / COL_FLIGHT */
     const hfdm_unit *unit; /* the unit it is exported in */
     int field;             /* index in the file's header, per file */
+    int clock;             /* t given as a time of day, hh:mm:ss[.fff] */
     long map_line;
 } mapping;
 #define COL_TIME (-1)
@@ -287,7 +289,8 @@ static int parse_map_line(importer *im, char *text, long line, mapping *m)
             fail("%s:%ld: no unit for '%s' (for example '%s')", path, line, name, want->name);
             return -1;
         }
-        m->unit = unit_find(unit);
+        m->clock = m->param == COL_TIME && strcmp(unit, "hh:mm:ss") == 0;
+        m->unit = m->clock ? unit_si(UNIT_TIME) : unit_find(unit);
         if (!m->unit) {
             fail("%s:%ld: unknown unit '%s'", path, line, unit);
             return -1;
@@ -414,6 +417,24 @@ static int parse_number(const char *s, double *x)
     return 1;
 }
 
+/* A time of day h:mm:ss[.fff] (hours may exceed 23) as seconds; 1 or 0. */
+static int parse_clock(const char *s, double *t)
+{
+    char *end;
+    errno = 0;
+    long h = strtol(s, &end, 10);
+    if (end == s || *end != ':' || h < 0 || errno) return 0;
+    s = end + 1;
+    if (!(s[0] >= '0' && s[0] <= '5' && s[1] >= '0' && s[1] <= '9' && s[2] == ':')) return 0;
+    int min = (s[0] - '0') * 10 + (s[1] - '0');
+    s += 3;
+    if (!(s[0] >= '0' && s[0] <= '5' && s[1] >= '0' && s[1] <= '9')) return 0;
+    double sec = strtod(s, &end);
+    if (*end != '\0' || !(sec >= 0 && sec < 60)) return 0;
+    *t = 3600.0 * (double)h + 60.0 * min + sec;
+    return 1;
+}
+
 /* The default flight name: the file name without directory and extension. */
 static char *base_name(const char *path)
 {
@@ -477,6 +498,14 @@ static int read_record(importer *im, file_rows *fr, csv_reader *r, int n_header,
             continue;
         }
         double x, y;
+        if (m->clock) {
+            if (!parse_clock(s, &row[0])) {
+                fail("%s:%ld: column '%s': missing or invalid time '%s' (hh:mm:ss)", path, r->line,
+                     m->column, s);
+                return -1;
+            }
+            continue;
+        }
         int got = parse_number(s, &x);
         if (got < 0) {
             fail("%s:%ld: column '%s': not a number: '%s'", path, r->line, m->column, s);

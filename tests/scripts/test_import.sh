@@ -161,6 +161,14 @@ same "BOM, CRLF, quotes, spaces, line break in a field" \
      "$status|$(q "SELECT group_concat(t || ':' || round(ias * 3600 / 1852), ' ') FROM sample WHERE flight = (SELECT id FROM flight WHERE name = 'crlf')")" \
      "0|0.0:1.0 1.0:2.0 2.0:3.0"
 
+printf 'Clock,IAS (kt)\n23:59:59.5,1\n24:00:00,2\n24:00:01.25,3\n' > "$TMP/clock.csv"
+printf 'Clock = t hh:mm:ss\nIAS (kt) = ias kt\n' > "$TMP/clock.map"
+run -m "$TMP/clock.map" "$DB" "$TMP/clock.csv"
+same "time of day hh:mm:ss.fff" "$status|$(q "SELECT group_concat(t, ' ') FROM sample WHERE flight = (SELECT id FROM flight WHERE name = 'clock')")" \
+     "0|86399.5 86400.0 86401.25"
+printf 'Clock,IAS (kt)\n12:00:00,1\n12:61:00,2\n' > "$TMP/badclock.csv"
+refused "bad time of day" 1 "hfdm-import: $TMP/badclock.csv:3: column 'Clock': missing or invalid time '12:61:00' (hh:mm:ss)" -m "$TMP/clock.map" "$DB" "$TMP/badclock.csv"
+
 # --- wrong maps: usage errors, nothing read
 refused "unknown parameter" 2 "hfdm-import: $D/maps/bad_param.map:2: unknown parameter 'airspeed' (see table parameter)" -m $D/maps/bad_param.map "$DB" $D/good.csv
 refused "unknown unit" 2 "hfdm-import: $D/maps/bad_unit.map:2: unknown unit 'furlong/fortnight'" -m $D/maps/bad_unit.map "$DB" $D/good.csv
