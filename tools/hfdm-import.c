@@ -964,7 +964,7 @@ int main(int argc, char **argv)
         return 2;
     }
     const char *db_path = argv[optind++];
-    if (sqlite3_open_v2(db_path, &im.db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, NULL) != SQLITE_OK) {
+    if (sqlite3_open_v2(db_path, &im.db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX, NULL) != SQLITE_OK) {
         fail("%s: %s", db_path, sqlite3_errmsg(im.db));
         sqlite3_close(im.db);
         return 2;
