@@ -228,3 +228,7 @@ refused "unreadable --schema" 2 "hfdm-import: $TMP/nonexistent.sql: cannot read 
 sqlite3 "$TMP/other.db" 'PRAGMA user_version = 1; CREATE TABLE sample(x);'
 run -m $MAP "$TMP/other.db" $D/good.csv
 same "not an hfdm database" "$status|$err" "2|hfdm-import: not an hfdm database: no such table: parameter"
+
+# --- the example export and map fit each other
+run -q -m examples/maps/generic.map "$DB" examples/data/vrs_flight.csv
+same "example flight imports with the generic map" "$status|$(q "SELECT samples, masked FROM flight WHERE name = 'vrs_flight'")" "0|1132|491"
