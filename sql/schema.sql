@@ -188,6 +188,7 @@ CREATE INDEX IF NOT EXISTS event_by_definition ON event (definition, flight);
 -- go in tables of their own keyed by vehicle, not into sample.
 
 ------------------------------------------------------------------ views
+DROP VIEW IF EXISTS flight_kml;
 DROP VIEW IF EXISTS fleet_event_rate;
 DROP VIEW IF EXISTS event_detected;
 DROP VIEW IF EXISTS event_sample;
@@ -369,6 +370,51 @@ SELECT e.definition, f.vehicle, count(*) AS events, h.flights, h.flight_hours,
 FROM event e JOIN flight f ON f.id = e.flight JOIN hours h ON h.vehicle IS f.vehicle
 WHERE e.review <> 'false alarm'
 GROUP BY e.definition, f.vehicle;
+
+-- Plain: a KML document per flight for Google Earth and other map readers:
+-- the track (altitude: ground elevation + radio height, else pressure
+-- altitude) and a placemark at the peak of each event of table event, styled
+-- by level. Write one out with
+--   sqlite3 flights.db "SELECT writefile('f.kml', kml) FROM flight_kml WHERE name = 'x'"
+-- (the track's points follow the time order of the subquery, as SQLite's
+-- group_concat does in practice; SQLite 3.44 can say ORDER BY inside it).
+CREATE VIEW flight_kml AS
+WITH esc(flight, name) AS (
+    SELECT id, replace(replace(replace(name, '&', '&amp;'), '<', '&lt;'), '>', '&gt;') FROM flight
+), track AS (
+    SELECT flight, group_concat(printf('%.7f,%.7f,%.1f', lon, lat, alt), ' ') AS coordinates
+    FROM (SELECT flight, t, lon, lat,
+                 coalesce(ground_elevation + height_agl, pressure_altitude, 0) AS alt
+          FROM sample WHERE lat IS NOT NULL AND lon IS NOT NULL ORDER BY flight, t)
+    GROUP BY flight
+), marks AS (
+    SELECT e.flight, group_concat(printf(
+        '<Placemark><name>%s</name><styleUrl>#level%d</styleUrl>'
+        || '<description>level %d, t %.1f to %.1f s (%d samples), peak %.4g at %.1f s, %s</description>'
+        || '<TimeSpan><begin>%.1f</begin><end>%.1f</end></TimeSpan>'
+        || '<Point><altitudeMode>absolute</altitudeMode><coordinates>%.7f,%.7f,%.1f</coordinates></Point></Placemark>',
+        replace(replace(replace(e.definition, '&', '&amp;'), '<', '&lt;'), '>', '&gt;'), e.level,
+        e.level, e.t_start, e.t_end, e.samples, e.peak, e.t_peak, e.review,
+        e.t_start, e.t_end, e.lon, e.lat,
+        coalesce(s.ground_elevation + s.height_agl, s.pressure_altitude, 0)), char(10)) AS placemarks
+    FROM event e LEFT JOIN sample s ON s.flight = e.flight AND s.t = e.t_peak
+    WHERE e.lat IS NOT NULL AND e.lon IS NOT NULL
+    GROUP BY e.flight
+)
+SELECT f.id AS flight, f.name,
+       '<?xml version="1.0" encoding="UTF-8"?>' || char(10)
+       || '<kml xmlns="http://www.opengis.net/kml/2.2"><Document><name>' || esc.name || '</name>' || char(10)
+       || '<Style id="track"><LineStyle><color>ffff8000</color><width>2</width></LineStyle></Style>' || char(10)
+       || '<Style id="level1"><IconStyle><color>ff00ffff</color></IconStyle></Style>' || char(10)
+       || '<Style id="level2"><IconStyle><color>ff0080ff</color></IconStyle></Style>' || char(10)
+       || '<Style id="level3"><IconStyle><color>ff0000ff</color></IconStyle></Style>' || char(10)
+       || '<Placemark><name>' || esc.name || ' track</name><styleUrl>#track</styleUrl>'
+       || '<LineString><altitudeMode>absolute</altitudeMode><coordinates>'
+       || coalesce(track.coordinates, '') || '</coordinates></LineString></Placemark>' || char(10)
+       || coalesce(marks.placemarks || char(10), '')
+       || '</Document></kml>' || char(10) AS kml
+FROM flight f JOIN esc ON esc.flight = f.id
+LEFT JOIN track ON track.flight = f.id LEFT JOIN marks ON marks.flight = f.id;
 
 PRAGMA user_version = 1;
 COMMIT;

@@ -102,6 +102,16 @@ UPDATE event SET review = 'validated', note = 'crew debriefed' WHERE definition 
 .read sql/detect-events.sql
 SELECT 'detect-events.sql again: reviews kept, no duplicates',
        count(*) = 8 AND sum(review = 'validated') = 1 FROM event;
+SELECT 'kml: track and a placemark per event',
+       (length(kml) - length(replace(kml, '<Placemark>', ''))) / length('<Placemark>') = 1 + 7
+       AND instr(kml, '<coordinates>11.0000000,47.0000000,500.0 11.0000000,47.0010000,500.0 ') > 0
+       AND kml LIKE '<?xml%</kml>' || char(10)
+FROM flight_kml WHERE flight = 5;
+INSERT INTO flight (id, name) VALUES (6, 'empty <&>');
+SELECT 'kml: a flight without samples or events, name escaped',
+       kml LIKE '%<coordinates></coordinates>%' AND kml LIKE '%<name>empty &lt;&amp;&gt;</name>%'
+       AND kml NOT LIKE '%<Point>%'
+FROM flight_kml WHERE flight = 6;
 UPDATE flight SET t_first = 0, t_last = 36000 WHERE id = 5;
 SELECT 'fleet rate per 100 h', abs(per_100_hours - 3 * 100.0 / ((36000 + 100) / 3600.0)) < 1e-9 FROM fleet_event_rate WHERE definition = 'vrs';
 SELECT 'flight summary', samples IS NULL AND max_ias = 40 FROM flight_summary WHERE flight = 1;
