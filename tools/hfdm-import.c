@@ -49,7 +49,7 @@ static const char usage_text[] =
     "                          kt, ft, ft/min, deg, %, degC, hPa, inHg, lb, ...\n"
     "  -f, --flight NAME       the flight's name (one flight per file); default: the\n"
     "                          flight column, else the file name without directory\n"
-    "                          and extension\n"
+    "                          and extension ('stdin' for FILE '-', standard input)\n"
     "      --vehicle NAME      the vehicle of the flights (a row of table vehicle)\n"
     "      --tail REG          registration\n"
     "      --date ISO8601      date and time (UTC) of t = 0\n"
@@ -568,7 +568,8 @@ static int read_file(importer *im, file_rows *fr)
         return -1;
     }
     int n_header = r.n_field;
-    char *default_flight = im->flight_name ? strdup(im->flight_name) : base_name(fr->path);
+    char *default_flight = im->flight_name ? strdup(im->flight_name)
+                           : strcmp(fr->path, "-") == 0 ? strdup("stdin") : base_name(fr->path);
     rc = default_flight ? 0 : -2;
     while (rc == 0) {
         int got = csv_next(&r, err, sizeof err);
