@@ -811,6 +811,19 @@ static int insert_rows(importer *im, sqlite3_stmt *st, sqlite3_int64 id, const f
     return 0;
 }
 
+/* 1 if SQLite's date functions read the text as a date (ISO 8601). */
+static int is_date(sqlite3 *db, const char *text)
+{
+    sqlite3_stmt *st;
+    int ok = 0;
+    if (sqlite3_prepare_v2(db, "SELECT julianday(?) IS NOT NULL", -1, &st, NULL) == SQLITE_OK) {
+        sqlite3_bind_text(st, 1, text, -1, SQLITE_STATIC);
+        ok = sqlite3_step(st) == SQLITE_ROW && sqlite3_column_int(st, 0);
+    }
+    sqlite3_finalize(st);
+    return ok;
+}
+
 static int vehicle_exists(sqlite3 *db, const char *name)
 {
     sqlite3_stmt *st;
@@ -973,6 +986,9 @@ int main(int argc, char **argv)
     int status = 0;
     sqlite3_busy_timeout(im.db, 5000);
     if (exec(im.db, "PRAGMA foreign_keys = ON") != 0 || load_schema(&im) != 0 || load_map(&im) != 0) {
+        status = 2;
+    } else if (im.date && !is_date(im.db, im.date)) {
+        fail("--date: not an ISO 8601 date and time: '%s'", im.date);
         status = 2;
     } else if (im.vehicle && !vehicle_exists(im.db, im.vehicle)) {
         fail("unknown vehicle '%s' (not in table vehicle)", im.vehicle);

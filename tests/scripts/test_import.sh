@@ -181,6 +181,10 @@ printf 'Time (s) = t s\nFlight = flight kt\n' > "$TMP/flight_unit.map"
 refused "flight column with a unit" 2 "hfdm-import: $TMP/flight_unit.map:2: the flight column takes no unit" -m "$TMP/flight_unit.map" "$DB" $D/good.csv
 printf 'Time (s) = t s\nIAS (kt) = ias kt\nIAS (kt) = tas kt\n' > "$TMP/col_twice.map"
 refused "column mapped twice" 2 "hfdm-import: $TMP/col_twice.map:3: column 'IAS (kt)' is mapped twice (line 2)" -m "$TMP/col_twice.map" "$DB" $D/good.csv
+refused "bad --date" 2 "hfdm-import: --date: not an ISO 8601 date and time: 'yesterday'" -m $MAP --date yesterday "$DB" $D/good.csv
+run -m $MAP --date 2024-05-01T08:30:00Z --origin LOWI --destination "LOWI" --landing-mass 2150 "$DB" $D/good.csv
+same "flight metadata stored" "$status|$(q "SELECT date, origin, landing_mass FROM flight WHERE name = 'good'")" "0|2024-05-01T08:30:00Z|LOWI|2150.0"
+refused "bad --takeoff-mass" 2 "hfdm-import: --takeoff-mass: not a mass in kg: '-5'" -m $MAP --takeoff-mass -5 "$DB" $D/good.csv
 refused "unknown vehicle" 2 "hfdm-import: unknown vehicle 'Bo106' (not in table vehicle)" -m $MAP --vehicle Bo106 "$DB" $D/good.csv
 
 # --- several flights in one file (flight column), files independent of each other
