@@ -55,6 +55,7 @@ int sqlite3_hfdm_init(sqlite3 *db, char **pzErrMsg, const sqlite3_api_routines *
 {
     static int (*const parts[])(sqlite3 *) = {
         hfdm_register_vrs,
+        hfdm_register_units,
     };
     const int n_parts = (int)(sizeof parts / sizeof parts[0]);
     SQLITE_EXTENSION_INIT2(pApi);
