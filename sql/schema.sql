@@ -134,28 +134,44 @@ CREATE TABLE IF NOT EXISTS sample (
     PRIMARY KEY (flight, t)
 ) WITHOUT ROWID;
 
--- What counts as an event: a quantity of event_sample compared with a
+-- The quantities an event definition can test (computed by view
+-- event_sample), with their units; upserted, so that a new version of this
+-- script can add some without rebuilding event_definition.
+CREATE TABLE IF NOT EXISTS event_quantity (
+    name        TEXT PRIMARY KEY,
+    unit        TEXT NOT NULL,
+    description TEXT NOT NULL
+);
+INSERT INTO event_quantity (name, unit, description) VALUES
+    ('vrs_margin',      'm/s',   'distance to Johnson''s VRS region scaled by vh, negative inside'),
+    ('vrs_margin_norm', '1',     'the same in units of vh (0.2: the risk band of open FDM systems)'),
+    ('in_vrs',          '1',     '1 inside the VRS region, else 0'),
+    ('descent_rate',    'm/s',   'minus the vertical speed'),
+    ('vx',              'm/s',   'air-relative horizontal speed (sample_derived)'),
+    ('ias',             'm/s',   'indicated airspeed'),
+    ('ground_speed',    'm/s',   'ground speed'),
+    ('height',          'm',     'height above ground (sample_phase)'),
+    ('pitch',           'rad',   'pitch attitude'),
+    ('abs_pitch',       'rad',   'magnitude of the pitch attitude'),
+    ('roll',            'rad',   'roll attitude'),
+    ('abs_roll',        'rad',   'magnitude of the roll attitude'),
+    ('yaw_rate',        'rad/s', 'body yaw rate'),
+    ('abs_yaw_rate',    'rad/s', 'magnitude of the body yaw rate'),
+    ('nz',              '1',     'normal load factor'),
+    ('rotor_speed',     '1',     'main rotor speed, 1 = 100 %'),
+    ('torque',          '1',     'torque, 1 = 100 %')
+ON CONFLICT (name) DO UPDATE SET unit = excluded.unit, description = excluded.description;
+
+-- What counts as an event: a quantity of event_quantity compared with a
 -- threshold for at least min_duration seconds (EASA: operator- and
 -- type-specific limits, several levels). Thresholds live here so that they
--- can change without re-importing anything. Quantities (SI):
---   vrs_margin       m/s, distance to Johnson's VRS region scaled by vh, < 0 inside
---   vrs_margin_norm  the same in units of vh (0.2: the "risk" band of open FDM systems)
---   in_vrs           1 inside the VRS region, else 0
---   descent_rate     m/s, minus the vertical speed
---   vx, ias, ground_speed   m/s (vx: air-relative horizontal speed of sample_air)
---   height           m above ground (sample_phase)
---   pitch, roll, abs_pitch, abs_roll          rad
---   yaw_rate, abs_yaw_rate                    rad/s
---   nz, rotor_speed, torque                   ratios (1 = 100 %)
+-- can change without re-importing anything.
 CREATE TABLE IF NOT EXISTS event_definition (
     name          TEXT PRIMARY KEY,
     description   TEXT,
-    quantity      TEXT NOT NULL CHECK (quantity IN (
-                      'vrs_margin', 'vrs_margin_norm', 'in_vrs', 'descent_rate', 'vx', 'ias',
-                      'ground_speed', 'height', 'pitch', 'abs_pitch', 'roll', 'abs_roll',
-                      'yaw_rate', 'abs_yaw_rate', 'nz', 'rotor_speed', 'torque')),
+    quantity      TEXT NOT NULL,           -- a name of event_quantity (checked by triggers)
     comparison    TEXT NOT NULL CHECK (comparison IN ('<', '<=', '>', '>=')),
-    threshold     REAL NOT NULL,           -- in the quantity's SI unit
+    threshold     REAL NOT NULL,           -- in the quantity's unit (event_quantity)
     min_duration  REAL NOT NULL DEFAULT 0 CHECK (min_duration >= 0),  -- s
     max_gap       REAL NOT NULL DEFAULT 2 CHECK (max_gap > 0),  -- s; a longer gap ends a run
     level         INTEGER NOT NULL DEFAULT 1 CHECK (level IN (1, 2, 3)), -- low, medium, high
@@ -183,6 +199,15 @@ CREATE TABLE IF NOT EXISTS event (
     UNIQUE (flight, definition, t_start)
 );
 CREATE INDEX IF NOT EXISTS event_by_definition ON event (definition, flight);
+
+DROP TRIGGER IF EXISTS event_definition_quantity_insert;
+DROP TRIGGER IF EXISTS event_definition_quantity_update;
+CREATE TRIGGER event_definition_quantity_insert BEFORE INSERT ON event_definition
+WHEN NEW.quantity NOT IN (SELECT name FROM event_quantity)
+BEGIN SELECT RAISE(ABORT, 'event_definition: unknown quantity (see table event_quantity)'); END;
+CREATE TRIGGER event_definition_quantity_update BEFORE UPDATE OF quantity ON event_definition
+WHEN NEW.quantity NOT IN (SELECT name FROM event_quantity)
+BEGIN SELECT RAISE(ABORT, 'event_definition: unknown quantity (see table event_quantity)'); END;
 
 -- Room for later issues: rollover boundaries and time-to-rollover columns
 -- go in tables of their own keyed by vehicle, not into sample.
@@ -229,17 +254,20 @@ SELECT flight, t, lat, lon,
        oat - 273.15 AS oat_c, gross_mass / 0.45359237 AS gross_mass_lb, weight_on_skids
 FROM sample;
 
--- Plain: the flight phase of each sample (POLARIS-like, instantaneous: no
--- minimum durations). height is the radio altitude, else pressure altitude
--- minus ground elevation. On ground: weight on skids, else height < 0.5 m.
+-- Plain: every sample with its height and flight phase (POLARIS-like,
+-- instantaneous: no minimum durations). height is the radio altitude, else
+-- pressure altitude minus ground elevation. On ground: weight on skids, else
+-- height < 0.5 m.
 --   ground    on ground, ground speed below 3 kt
 --   taxi      on ground and moving, or hover taxi: airborne below 25 ft AGL
 --             at 10 to 20 kt (FAA AC 90-87 / AIM)
 --   hover     airborne below 300 ft AGL, ground speed below 10 kt
 --   airborne  anything else in the air
 -- NULL when neither weight on skids nor a height is known.
+-- The views below are written as nested subqueries over one scan of sample,
+-- which SQLite flattens: a query pays only for the columns it reads.
 CREATE VIEW sample_phase AS
-SELECT flight, t, height,
+SELECT *,
        CASE
            WHEN on_ground IS NULL THEN NULL
            WHEN on_ground AND coalesce(ground_speed, 0) < 1.5433 THEN 'ground'
@@ -248,14 +276,15 @@ SELECT flight, t, height,
            WHEN height < 7.62 AND ground_speed < 10.2889 THEN 'taxi'
            ELSE 'airborne'
        END AS phase
-FROM (SELECT flight, t, ground_speed,
-             coalesce(height_agl, pressure_altitude - ground_elevation) AS height,
+FROM (SELECT *,
              CASE WHEN weight_on_skids IS NOT NULL THEN weight_on_skids >= 0.5
-                  ELSE coalesce(height_agl, pressure_altitude - ground_elevation) < 0.5 END
-                 AS on_ground
-      FROM sample);
+                  ELSE height < 0.5 END AS on_ground
+      FROM (SELECT *, coalesce(height_agl, pressure_altitude - ground_elevation) AS height
+            FROM sample));
 
--- [ext] Air data and the rotor's hover induced velocity per sample.
+-- [ext] Everything per sample: the recorded values, height and phase
+-- (sample_phase), air data, the rotor's hover induced velocity and the VRS
+-- margin.
 --   rho   isa_density(pressure altitude, OAT); the ISA temperature when OAT is masked
 --   mass  recorded gross mass; else the flight's take-off mass, interpolated in
 --         time to the landing mass when both are known; else (NGAFID) a quarter
@@ -264,42 +293,41 @@ FROM (SELECT flight, t, ground_speed,
 --         (IAS taken as EAS); else ground speed (no wind known). vx_source says which.
 --   vz    vertical speed (positive up), as air-relative (no vertical wind)
 --   vh    hover_induced_velocity(thrust = mass g0, rho, rotor radius)
-CREATE VIEW sample_air AS
-SELECT flight, t, vehicle, rho, mass, mass_source,
-       coalesce(tas, ias * sqrt(1.225 / rho), ground_speed) AS vx,
-       CASE WHEN tas IS NOT NULL THEN 'tas'
-            WHEN ias IS NOT NULL AND rho IS NOT NULL THEN 'ias'
-            WHEN ground_speed IS NOT NULL THEN 'ground_speed' END AS vx_source,
-       vz,
-       hover_induced_velocity(mass * 9.80665, rho, rotor_radius) AS vh
-FROM (SELECT s.flight, s.t, f.vehicle, v.rotor_radius,
-             CASE WHEN s.oat IS NULL THEN isa_density(s.pressure_altitude)
-                  ELSE isa_density(s.pressure_altitude, s.oat - 273.15) END AS rho,
-             s.tas, s.ias, s.ground_speed, s.vertical_speed AS vz,
-             coalesce(s.gross_mass,
-                      CASE WHEN f.landing_mass IS NOT NULL AND f.t_last > f.t_first
-                           THEN f.takeoff_mass + (f.landing_mass - f.takeoff_mass)
-                                * (s.t - f.t_first) / (f.t_last - f.t_first)
-                           ELSE f.takeoff_mass END,
-                      v.empty_mass + 0.25 * (v.max_gross_mass - v.empty_mass)) AS mass,
-             CASE WHEN s.gross_mass IS NOT NULL THEN 'recorded'
-                  WHEN f.takeoff_mass IS NOT NULL THEN 'flight'
-                  WHEN v.empty_mass IS NOT NULL AND v.max_gross_mass IS NOT NULL THEN 'assumed'
-             END AS mass_source
-      FROM sample s JOIN flight f ON f.id = s.flight LEFT JOIN vehicle v ON v.vehicle = f.vehicle);
-
--- [ext] Everything per sample: the recorded values, the phase, air data and
--- the VRS margin of Johnson's boundary scaled by vh (vrs_margin in m/s,
--- negative inside the region; vrs_margin_norm in units of vh).
+--   vrs_margin       vrs_margin(vx, vz, vh): m/s, negative inside Johnson's region
+--   vrs_margin_norm  the same in units of vh
+--   in_vrs           in_vrs(vx, vz, vh)
 CREATE VIEW sample_derived AS
-SELECT s.*, p.height, p.phase, a.vehicle, a.rho, a.mass, a.mass_source,
-       a.vx, a.vx_source, a.vz, a.vh,
-       vrs_margin(a.vx, a.vz, a.vh) AS vrs_margin,
-       vrs_margin(a.vx, a.vz, a.vh) / a.vh AS vrs_margin_norm,
-       in_vrs(a.vx, a.vz, a.vh) AS in_vrs
-FROM sample s
-JOIN sample_phase p ON p.flight = s.flight AND p.t = s.t
-JOIN sample_air a ON a.flight = s.flight AND a.t = s.t;
+SELECT *,
+       vrs_margin(vx, vz, vh) AS vrs_margin,
+       vrs_margin(vx, vz, vh) / vh AS vrs_margin_norm,
+       in_vrs(vx, vz, vh) AS in_vrs
+FROM (SELECT *,
+             coalesce(tas, ias * sqrt(1.225 / rho), ground_speed) AS vx,
+             CASE WHEN tas IS NOT NULL THEN 'tas'
+                  WHEN ias IS NOT NULL AND rho IS NOT NULL THEN 'ias'
+                  WHEN ground_speed IS NOT NULL THEN 'ground_speed' END AS vx_source,
+             vertical_speed AS vz,
+             hover_induced_velocity(mass * 9.80665, rho, rotor_radius) AS vh
+      FROM (SELECT p.*, f.vehicle, v.rotor_radius,
+                   CASE WHEN p.oat IS NULL THEN isa_density(p.pressure_altitude)
+                        ELSE isa_density(p.pressure_altitude, p.oat - 273.15) END AS rho,
+                   coalesce(p.gross_mass,
+                            CASE WHEN f.landing_mass IS NOT NULL AND f.t_last > f.t_first
+                                 THEN f.takeoff_mass + (f.landing_mass - f.takeoff_mass)
+                                      * (p.t - f.t_first) / (f.t_last - f.t_first)
+                                 ELSE f.takeoff_mass END,
+                            v.empty_mass + 0.25 * (v.max_gross_mass - v.empty_mass)) AS mass,
+                   CASE WHEN p.gross_mass IS NOT NULL THEN 'recorded'
+                        WHEN f.takeoff_mass IS NOT NULL THEN 'flight'
+                        WHEN v.empty_mass IS NOT NULL AND v.max_gross_mass IS NOT NULL THEN 'assumed'
+                   END AS mass_source
+            FROM sample_phase p
+            JOIN flight f ON f.id = p.flight
+            LEFT JOIN vehicle v ON v.vehicle = f.vehicle));
+
+-- [ext] The air data of sample_derived alone.
+CREATE VIEW sample_air AS
+SELECT flight, t, vehicle, rho, mass, mass_source, vx, vx_source, vz, vh FROM sample_derived;
 
 -- [ext] Each sample against each event definition that applies to it
 -- (vehicle and phase), with the value of the definition's quantity and

@@ -69,7 +69,7 @@ same "good.csv imported" "$status" 0
 same "good.csv summary" "$out" "$D/good.csv: flight 'good': 10 samples, t 0 to 9 s, 0 masked values (0 blank or NaN, 0 out of range), 0 duplicates merged, 0 rows reordered"
 same "schema version recorded" "$(q 'PRAGMA user_version')" 1
 same "schema tables" "$(q "SELECT group_concat(name, ' ') FROM (SELECT name FROM sqlite_schema WHERE type = 'table' ORDER BY name)")" \
-     "event event_definition flight parameter sample vehicle"
+     "event event_definition event_quantity flight parameter sample vehicle"
 same "every parameter is a sample column" \
      "$(q "SELECT count(*) FROM parameter WHERE name NOT IN (SELECT name FROM pragma_table_info('sample'))")" 0
 same "every sample column but flight, t is a parameter" \
@@ -95,6 +95,15 @@ same "plain views need no extension" \
      "ground ground hover hover hover airborne airborne airborne airborne airborne|10|9.0|54.5592"
 same "extension views need the extension" "$(q "SELECT vh FROM sample_air" 2>&1)" \
      "Error: in prepare, no such function: isa_density"
+
+same "event definitions: unknown quantity refused" \
+     "$(q "INSERT INTO event_definition (name, quantity, comparison, threshold) VALUES ('x', 'speed', '>', 1)" 2>&1)" \
+     "Error: stepping, event_definition: unknown quantity (see table event_quantity) (19)"
+q "INSERT INTO event_definition (name, quantity, comparison, threshold) VALUES ('x', 'ias', '>', 1)"
+same "event definitions: unknown quantity refused on update" \
+     "$(q "UPDATE event_definition SET quantity = 'airspeed' WHERE name = 'x'" 2>&1)|$(q "SELECT quantity FROM event_definition WHERE name = 'x'")" \
+     "Error: stepping, event_definition: unknown quantity (see table event_quantity) (19)|ias"
+q "DELETE FROM event_definition WHERE name = 'x'"
 
 # --- masked values: blank, NaN, NA, N/A, NULL; out of range (incl. below 0 K, inf, WOW 2)
 run -m $MAP "$DB" $D/masked.csv

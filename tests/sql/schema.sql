@@ -125,3 +125,16 @@ SELECT 'example vehicles', count(*) = 3 FROM vehicle;
 SELECT 'example event definitions (vrs defined already)', count(*) = 3 + 9 - 1 FROM event_definition;
 SELECT 'R22 rotor speed from the tip speed', abs(rotor_speed * 1.04 * rotor_radius - 212.8) < 0.05 FROM vehicle WHERE vehicle = 'R22';
 SELECT 'example definitions run', count(*) >= 0 FROM event_detected;
+
+-- Every quantity of event_quantity has a value in event_sample (the CASE there
+-- and the table agree), on a sample where every parameter is recorded.
+INSERT INTO flight (id, name, vehicle) VALUES (7, 'full', 'Bo105');
+INSERT INTO sample VALUES (7, 0, 47, 11, 500, 100, 400, 20, 21, 20, -3, 0.05, -0.1, 1, 0.1, 0.2, -0.3,
+                           1.1, 0.6, 0.5, 0.5, 0.5, 1.0, 0.8, 290, 2200, 0);
+INSERT INTO event_definition (name, quantity, comparison, threshold)
+SELECT 'all ' || name, name, '>', -1e300 FROM event_quantity;
+SELECT 'every event quantity is computed',
+       (SELECT count(*) FROM event_quantity) = 17
+       AND (SELECT count(value) FROM event_sample WHERE flight = 7 AND definition LIKE 'all %') = 17;
+SELECT 'abs quantities', (SELECT value FROM event_sample WHERE flight = 7 AND definition = 'all abs_yaw_rate') = 0.3
+       AND (SELECT value FROM event_sample WHERE flight = 7 AND definition = 'all yaw_rate') = -0.3;
