@@ -331,17 +331,18 @@ SELECT flight, t, vehicle, rho, mass, mass_source, vx, vx_source, vz, vh FROM sa
 
 -- [ext] Each sample against each event definition that applies to it
 -- (vehicle and phase), with the value of the definition's quantity and
--- whether it meets the condition (hit: 1, 0, or NULL when masked).
+-- whether it meets the condition (hit: 1, 0, or NULL when masked); n numbers
+-- the flight's samples in time order, all of them, whatever the definition.
 CREATE VIEW event_sample AS
-SELECT definition, flight, t, lat, lon, phase, value, level, min_duration, max_gap,
+SELECT definition, flight, t, n, lat, lon, phase, value, level, min_duration, max_gap,
        CASE comparison WHEN '<' THEN value < threshold WHEN '<=' THEN value <= threshold
                        WHEN '>' THEN value > threshold WHEN '>=' THEN value >= threshold END AS hit,
        CASE WHEN comparison IN ('<', '<=') THEN -value ELSE value END AS severity
 FROM (SELECT e.name AS definition, e.comparison, e.threshold, e.level, e.min_duration, e.max_gap,
-             d.flight, d.t, d.lat, d.lon, d.phase,
+             d.flight, d.t, d.n, d.lat, d.lon, d.phase,
              CASE e.quantity
                  WHEN 'vrs_margin' THEN d.vrs_margin
-                 WHEN 'vrs_margin_norm' THEN d.vrs_margin_norm
+                 WHEN 'vrs_margin_norm' THEN d.vrs_margin / d.vh
                  WHEN 'in_vrs' THEN d.in_vrs
                  WHEN 'descent_rate' THEN -d.vz
                  WHEN 'vx' THEN d.vx
@@ -359,26 +360,34 @@ FROM (SELECT e.name AS definition, e.comparison, e.threshold, e.level, e.min_dur
                  WHEN 'torque' THEN d.torque
              END AS value
       FROM event_definition e
-      JOIN sample_derived d ON (e.vehicle IS NULL OR e.vehicle = d.vehicle)
+      JOIN (SELECT flight, t, lat, lon, phase, vehicle, vrs_margin, vh, in_vrs, vz, vx, ias,
+                   ground_speed, height, pitch, roll, r, nz, rotor_speed, torque,
+                   row_number() OVER (PARTITION BY flight ORDER BY t) AS n
+            FROM sample_derived) d ON (e.vehicle IS NULL OR e.vehicle = d.vehicle)
                            AND (e.phase IS NULL OR e.phase = d.phase));
 
 -- [ext] Events: runs of consecutive samples that meet a definition, a run
--- ending at the first sample that does not (a masked one included) or at a
--- gap in time longer than max_gap; kept when last - first sample time >=
--- min_duration. The peak is the most severe value; position at the peak.
+-- ending at the first sample that does not (a masked one, or one of another
+-- phase, included) or at a gap in time longer than max_gap; kept when last -
+-- first sample time >= min_duration. The peak is the most severe value;
+-- position at the peak. Only the hits enter the window passes: a run is a
+-- stretch of consecutive sample numbers n.
 CREATE VIEW event_detected AS
-WITH marked AS (
-    SELECT *, lag(hit) OVER w AS prev_hit, t - lag(t) OVER w AS dt
-    FROM event_sample
-    WINDOW w AS (PARTITION BY definition, flight ORDER BY t)
+WITH hits AS (
+    SELECT * FROM event_sample WHERE hit IS 1
+), marked AS (
+    SELECT *, (lag(n) OVER w IS NULL OR n - lag(n) OVER w > 1 OR t - lag(t) OVER w > max_gap)
+                  AS starts
+    FROM hits
+    WINDOW w AS (PARTITION BY definition, flight ORDER BY n)
 ), runs AS (
-    SELECT *, sum(hit IS 1 AND (prev_hit IS NOT 1 OR dt > max_gap))
-                  OVER (PARTITION BY definition, flight ORDER BY t ROWS UNBOUNDED PRECEDING) AS run
+    SELECT *, sum(starts) OVER (PARTITION BY definition, flight ORDER BY n
+                                ROWS UNBOUNDED PRECEDING) AS run
     FROM marked
 ), ranked AS (
     SELECT *, min(t) OVER r AS t_start, max(t) OVER r AS t_end, count(*) OVER r AS samples,
            row_number() OVER (PARTITION BY definition, flight, run ORDER BY severity DESC, t) AS rank
-    FROM runs WHERE hit IS 1
+    FROM runs
     WINDOW r AS (PARTITION BY definition, flight, run)
 )
 SELECT flight, definition, level, t_start, t_end, t_end - t_start AS duration, samples,

@@ -138,3 +138,13 @@ SELECT 'every event quantity is computed',
        AND (SELECT count(value) FROM event_sample WHERE flight = 7 AND definition LIKE 'all %') = 17;
 SELECT 'abs quantities', (SELECT value FROM event_sample WHERE flight = 7 AND definition = 'all abs_yaw_rate') = 0.3
        AND (SELECT value FROM event_sample WHERE flight = 7 AND definition = 'all yaw_rate') = -0.3;
+
+-- A sample of another phase ends a run of a phase-bound definition.
+INSERT INTO flight (id, name, vehicle) VALUES (8, 'phase break', 'Bo105');
+INSERT INTO sample (flight, t, height_agl, ground_speed, vertical_speed, weight_on_skids) VALUES
+    (8, 0, 50, 2, -6, 0), (8, 1, 50, 2, -6, 0), (8, 2, 50, 8, -6, 0), (8, 3, 50, 2, -6, 0), (8, 4, 50, 2, -6, 0);
+INSERT INTO event_definition (name, quantity, comparison, threshold, phase)
+VALUES ('hover descent', 'descent_rate', '>', 5, 'hover');
+SELECT 'a phase change splits a run',
+       group_concat(t_start || '-' || t_end, ' ') = '0.0-1.0 3.0-4.0'
+FROM (SELECT * FROM event_detected WHERE definition = 'hover descent' AND flight = 8 ORDER BY t_start);
