@@ -28,6 +28,7 @@ TOOL_SRC   = $(wildcard tools/hfdm-*.c)
 TOOL_LIB   = $(filter-out tools/hfdm-% tools/gen_%,$(wildcard tools/*.c))
 UNIT_SRC   = $(wildcard tests/unit/test_*.c)
 BENCH_SRC  = $(wildcard tests/bench/bench_*.c)
+DOUBLE_SRC = $(wildcard tests/double/hfdm-*.c)
 
 GEN        = $(B)/gen/vrs_table.c
 MODEL_OBJ  = $(MODEL_SRC:%.c=$(B)/obj/%.o) $(if $(wildcard tools/gen_vrs_table.c),$(B)/obj/gen/vrs_table.o)
@@ -36,9 +37,10 @@ TOOL_OBJ   = $(TOOL_LIB:%.c=$(B)/obj/%.o)
 TOOLS      = $(TOOL_SRC:tools/%.c=$(B)/%)
 UNITS      = $(UNIT_SRC:tests/unit/%.c=$(B)/tests/%)
 BENCHES    = $(BENCH_SRC:tests/bench/%.c=$(B)/bench/%)
+DOUBLES    = $(DOUBLE_SRC:tests/double/%.c=$(B)/tests/%)
 
 .PHONY: all test test-plain test-san bench demo deps clean
-all: $(B)/hfdm.so $(TOOLS) $(UNITS)
+all: $(B)/hfdm.so $(TOOLS) $(UNITS) $(DOUBLES)
 
 $(B)/obj/%.o: %.c
 	@mkdir -p $(@D)
@@ -67,6 +69,11 @@ $(B)/hfdm.so: $(EXT_OBJ) $(B)/libhfdm_model.a
 $(B)/hfdm-%: tools/hfdm-%.c $(TOOL_OBJ) $(B)/libhfdm_model.a
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -Itools $< $(TOOL_OBJ) $(B)/libhfdm_model.a -o $@ -lsqlite3 $(SUNDIALS) $(LIBS) -lpthread
+
+# A tool built against a tests-only double of a model interface (tests/double/).
+$(B)/tests/hfdm-%: tests/double/hfdm-%.c $(TOOL_OBJ) $(wildcard tools/*.h) $(wildcard model/*.h)
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -Itools $< $(TOOL_OBJ) -o $@ -lsqlite3 $(LIBS) -lpthread
 
 $(B)/tests/%: tests/unit/%.c tests/unit/check.h $(B)/libhfdm_model.a
 	@mkdir -p $(@D)

@@ -1,0 +1,137 @@
+/*
+** hfdm-sweep-double.c: hfdm-sweep built against an analytic test double of
+** model/rollover.h (tests only; build/tests/hfdm-sweep-double).
+**
+** It tests the sweep machinery (resume, shards, merge, jobs, errors) fast
+** and exactly, not physics. After the control step the double has constant
+** angular accelerations proportional to the offsets of the controls from a
+** trim point that moves with collective (as in the paper's Fig. 15):
+**   roll:  phi = a_phi tau^2 / 2,  p = a_phi tau,   a_phi = G(coll) (dc + 0.2 dp)
+**   yaw:   r = a_r tau,            a_r = 0.002 dp
+**   slide: v = 0.00002 |dc| coll tau     (dc, dp offsets from trim [%], tau = t - t_apply)
+** so every hitting time is closed-form. The corner point cyc = ped >= 150 %
+** fails like a solver would, and no trim exists above 95 % collective.
+** HFDM_DOUBLE_DELAY_US makes each run sleep, so that a test can kill it.
+*/
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "sweep.h"
+
+#define DEG (3.14159265358979323846 / 180.0)
+
+struct vehicle {
+    char name[64];
+};
+
+struct rollover_case {
+    rollover_setup s;
+    double c0, p0, gain;   /* trim point [%] and roll gain [rad/s^2 per %] */
+    long delay_us;
+};
+
+static void *double_vehicle_load(const char *name, char *err, size_t errlen)
+{
+    if (strcmp(name, "bo105") != 0 && strcmp(name, "testheli") != 0) {
+        snprintf(err, errlen, "unknown vehicle '%s' (the test double knows bo105, testheli)",
+                 name);
+        return NULL;
+    }
+    struct vehicle *v = calloc(1, sizeof *v);
+    if (!v) snprintf(err, errlen, "out of memory");
+    else snprintf(v->name, sizeof v->name, "%s", name);
+    return v;
+}
+
+static void double_vehicle_free(void *v) { free(v); }
+
+static void double_default_limits(rollover_limits *lim)
+{
+    lim->roll_angle = 30 * DEG;
+    lim->roll_rate = 20 * DEG;
+    lim->yaw_rate = 40 * DEG;
+    lim->slide_speed = 1.0;
+}
+
+static const char *double_cause_name(int cause)
+{
+    static const char *const names[] = {"none", "roll_angle", "roll_rate", "yaw_rate", "slide"};
+    return cause >= 0 && cause < ROLLOVER_CAUSE_COUNT ? names[cause] : "unknown";
+}
+
+static rollover_case *double_case_new(const struct vehicle *v, const rollover_setup *s,
+                                      char *err, size_t errlen)
+{
+    (void)v;
+    if (s->coll > 95) {
+        snprintf(err, errlen, "test double: no trim above 95 %% collective");
+        return NULL;
+    }
+    rollover_case *c = calloc(1, sizeof *c);
+    if (!c) { snprintf(err, errlen, "out of memory"); return NULL; }
+    c->s = *s;
+    c->c0 = 0.05 * (s->coll - 30);
+    c->p0 = 0.4 * (s->coll - 30);
+    c->gain = 0.0006 * (1 + s->coll / 50);
+    const char *delay = getenv("HFDM_DOUBLE_DELAY_US");
+    c->delay_us = delay ? atol(delay) : 0;
+    return c;
+}
+
+/* First time tau > 0 at which rate * tau^power / divisor reaches limit. */
+static double hit(double rate, double limit, int power, double divisor)
+{
+    if (rate == 0) return INFINITY;
+    return power == 1 ? limit * divisor / fabs(rate) : sqrt(limit * divisor / fabs(rate));
+}
+
+static int double_run(rollover_case *c, double cyc, double ped, rollover_result *out)
+{
+    if (c->delay_us > 0) {
+        struct timespec ts = {c->delay_us / 1000000, (c->delay_us % 1000000) * 1000};
+        nanosleep(&ts, NULL);
+    }
+    memset(out, 0, sizeof *out);
+    if (cyc >= 150 && ped >= 150) {
+        out->status = ROLLOVER_SOLVER_FAILED;
+        snprintf(out->message, sizeof out->message,
+                 "test double: CVode error -4 at t = 3.5 s (convergence test failures)");
+        return -1;
+    }
+    const rollover_limits *l = &c->s.limits;
+    double dc = cyc - c->c0, dp = ped - c->p0;
+    double a_phi = c->gain * (dc + 0.2 * dp), a_r = 0.002 * dp;
+    double slide_rate = 0.00002 * fabs(dc) * c->s.coll;
+    double t[ROLLOVER_CAUSE_COUNT];
+    t[ROLLOVER_NONE] = c->s.t_end - c->s.t_apply;
+    t[ROLLOVER_ROLL_ANGLE] = hit(a_phi, l->roll_angle, 2, 2);
+    t[ROLLOVER_ROLL_RATE] = hit(a_phi, l->roll_rate, 1, 1);
+    t[ROLLOVER_YAW_RATE] = hit(a_r, l->yaw_rate, 1, 1);
+    t[ROLLOVER_SLIDE] = hit(slide_rate, l->slide_speed, 1, 1);
+    out->cause = ROLLOVER_NONE;
+    for (int k = 1; k < ROLLOVER_CAUSE_COUNT; k++)
+        if (t[k] < t[out->cause]) out->cause = k;
+    double tau = t[out->cause];
+    out->ttc = tau;
+    out->max_roll = 0.5 * fabs(a_phi) * tau * tau;
+    out->max_roll_rate = fabs(a_phi) * tau;
+    out->max_yaw_rate = fabs(a_r) * tau;
+    out->status = ROLLOVER_OK;
+    return 0;
+}
+
+static void double_case_free(rollover_case *c) { free(c); }
+
+int main(int argc, char **argv)
+{
+    static const sweep_model double_model = {
+        "test double 1 (tests/double/hfdm-sweep-double.c)",
+        double_vehicle_load, double_vehicle_free,
+        double_case_new, double_run, double_case_free,
+        double_cause_name, double_default_limits,
+    };
+    return sweep_main(argc, argv, &double_model);
+}

@@ -1,0 +1,89 @@
+/*
+** hfdm-sweep.c: the rollover boundary sweep over the flight model.
+**
+**   hfdm-sweep --db fleet.db --vehicle bo105 --taxi-speed 3 --coll 20,30,40 \
+**              --cyc -150:150:41 --ped -150:150:41 --t-apply 2 --t-end 12
+**
+** The engine is tools/sweep_*.c; this file binds it to model/rollover.h and
+** loads the vehicle (the one function that knows where vehicle files live).
+** See hfdm-sweep --help.
+*/
+#include <limits.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "sweep.h"
+
+#if __has_include("vehicle.h") && __has_include("../model/rollover.c")
+#include "vehicle.h"
+
+/* NAME is a path (it has a '/' or ends in .txt) or a vehicle of lut/vehicles,
+** looked up in $HFDM_LUT/vehicles, next to the executable (../lut/vehicles,
+** ../../lut/vehicles for build/ and build/san/) and in ./lut/vehicles. */
+static void *load_vehicle(const char *name, char *err, size_t errlen)
+{
+    struct vehicle *v = malloc(sizeof *v);
+    if (!v) {
+        snprintf(err, errlen, "out of memory");
+        return NULL;
+    }
+    size_t len = strlen(name);
+    if (strchr(name, '/') || (len > 4 && strcmp(name + len - 4, ".txt") == 0)) {
+        if (vehicle_load(v, name, err, errlen) == 0) return v;
+        free(v);
+        return NULL;
+    }
+    char exe[PATH_MAX] = "", dirs[4][PATH_MAX + 32];
+    ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
+    if (n > 0) {
+        exe[n] = 0;
+        char *slash = strrchr(exe, '/');
+        if (slash) *slash = 0;
+    }
+    const char *lut = getenv("HFDM_LUT");
+    snprintf(dirs[0], sizeof dirs[0], "%s", lut ? lut : "");
+    snprintf(dirs[1], sizeof dirs[1], "%s/../lut", exe);
+    snprintf(dirs[2], sizeof dirs[2], "%s/../../lut", exe);
+    snprintf(dirs[3], sizeof dirs[3], "lut");
+    for (int d = 0; d < 4; d++) {
+        char path[sizeof dirs[0] + 160];
+        if (!dirs[d][0] || (d == 1 && n <= 0) || (d == 2 && n <= 0)) continue;
+        snprintf(path, sizeof path, "%s/vehicles/%s.txt", dirs[d], name);
+        if (access(path, R_OK) != 0) continue;
+        if (vehicle_load(v, path, err, errlen) == 0) return v;
+        free(v);
+        return NULL;
+    }
+    snprintf(err, errlen, "unknown vehicle '%s': no %s.txt in $HFDM_LUT/vehicles, lut/vehicles "
+             "next to the tool or ./lut/vehicles (or give a path)", name, name);
+    free(v);
+    return NULL;
+}
+
+static void free_vehicle(void *v) { free(v); }
+
+static const sweep_model flight_model = {
+    "hfdm flight model (model/rollover.c)",
+    load_vehicle, free_vehicle,
+    rollover_case_new, rollover_run, rollover_case_free,
+    rollover_cause_name, rollover_default_limits,
+};
+
+int main(int argc, char **argv)
+{
+    return sweep_main(argc, argv, &flight_model);
+}
+
+#else
+/* Until model/vehicle.h and model/rollover.c (branch model) are merged. */
+int main(int argc, char **argv)
+{
+    (void)argc;
+    (void)argv;
+    fprintf(stderr, "hfdm-sweep: built without the flight model (model/vehicle.h and "
+            "model/rollover.c are not there yet)\n");
+    return 1;
+}
+#endif
