@@ -55,6 +55,7 @@ int sqlite3_hfdm_init(sqlite3 *db, char **pzErrMsg, const sqlite3_api_routines *
     static int (*const parts[])(sqlite3 *) = {
         hfdm_register_vrs,
         hfdm_register_units,
+        hfdm_register_rollover,
     };
     SQLITE_EXTENSION_INIT2(pApi);
     int rc = hfdm_register_table(db, core_functions, 1, NULL);

@@ -11,7 +11,9 @@
 **   slide: v = 0.00002 |dc| coll tau     (dc, dp offsets from trim [%], tau = t - t_apply)
 ** so every hitting time is closed-form. The corner point cyc = ped >= 150 %
 ** fails like a solver would, and no trim exists above 95 % collective.
-** HFDM_DOUBLE_DELAY_US makes each run sleep, so that a test can kill it.
+** HFDM_DOUBLE_SPIN_US makes each run spend that much CPU time (a busy wait,
+** like the real model), so that a test can kill it and a benchmark can
+** measure the scaling with --jobs.
 */
 #include <math.h>
 #include <stdio.h>
@@ -30,7 +32,7 @@ struct vehicle {
 struct rollover_case {
     rollover_setup s;
     double c0, p0, gain;   /* trim point [%] and roll gain [rad/s^2 per %] */
-    long delay_us;
+    double spin_s;
 };
 
 static void *double_vehicle_load(const char *name, char *err, size_t errlen)
@@ -76,8 +78,8 @@ static rollover_case *double_case_new(const struct vehicle *v, const rollover_se
     c->c0 = 0.05 * (s->coll - 30);
     c->p0 = 0.4 * (s->coll - 30);
     c->gain = 0.0006 * (1 + s->coll / 50);
-    const char *delay = getenv("HFDM_DOUBLE_DELAY_US");
-    c->delay_us = delay ? atol(delay) : 0;
+    const char *spin = getenv("HFDM_DOUBLE_SPIN_US");
+    c->spin_s = spin ? atof(spin) * 1e-6 : 0;
     return c;
 }
 
@@ -90,9 +92,11 @@ static double hit(double rate, double limit, int power, double divisor)
 
 static int double_run(rollover_case *c, double cyc, double ped, rollover_result *out)
 {
-    if (c->delay_us > 0) {
-        struct timespec ts = {c->delay_us / 1000000, (c->delay_us % 1000000) * 1000};
-        nanosleep(&ts, NULL);
+    if (c->spin_s > 0) {
+        struct timespec t0, t;
+        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t0);
+        do clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+        while ((t.tv_sec - t0.tv_sec) + (t.tv_nsec - t0.tv_nsec) * 1e-9 < c->spin_s);
     }
     memset(out, 0, sizeof *out);
     if (cyc >= 150 && ped >= 150) {

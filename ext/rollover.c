@@ -1,0 +1,594 @@
+#include <sqlite3ext.h>
+SQLITE_EXTENSION_INIT3
+/*
+** rollover.c: SQL look-ups in the rollover boundary made by hfdm-sweep.
+**
+**   rollover_ttc(cyc, ped, coll [, vehicle])          time to critical condition [s]
+**   rollover_max_roll(...), rollover_max_roll_rate(...), rollover_max_yaw_rate(...)
+**                                                     maxima [deg], [deg/s], [deg/s]
+**   rollover_cause(...)                               first limit hit (nearest point)
+**   rollover_escape_cyc(...), rollover_escape_ped(...) gradient of ttc [s per %]
+**
+** Controls in percent of travel, as in rollover_boundary (sql/rollover.sql).
+** Values are trilinear in the grid cell; NULL for NULL or non-numeric input,
+** outside the swept range (never extrapolated) and next to a failed point.
+** The escape functions are the components of the gradient of ttc in (cyclic,
+** pedal): central differences at the grid points (one-sided at the edges),
+** interpolated like the values, so the field is continuous. It points toward
+** more time to the critical condition, the paper's "direction toward reduced
+** risk"; it is zero where no limit is reached nearby.
+**
+** The 4th argument is a sweep id or a vehicle with exactly one sweep; without
+** it the table must hold exactly one sweep.
+**
+** The table (main.rollover_boundary) is read once per connection into memory
+** (the per-connection struct is the functions' user data) and read again when
+** SQLITE_FCNTL_DATA_VERSION of "main" changes (a commit by this or another
+** connection) or, inside an explicit transaction, after any write of this
+** connection (sqlite3_total_changes64), so uncommitted own changes are seen.
+** The check is made once per statement (auxiliary data with a negative
+** argument, kept for the whole statement), after a nested read of
+** PRAGMA data_version (a statement that reads no table of main has not yet
+** opened the read transaction that brings the pager up to date). Look-ups are O(1) on uniform axes
+** and a binary search otherwise. The functions read a table, so they are
+** neither deterministic nor innocuous.
+*/
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "hfdm_ext.h"
+
+/* One axis of a grid, with what makes the look-up O(1) when it is uniform. */
+typedef struct {
+    double *v;
+    double *inv_dv;        /* 1 / (v[c+1] - v[c]) per cell */
+    int n;
+    int uniform;
+    double inv_h;
+} axis;
+
+enum { Q_TTC, Q_ROLL, Q_ROLL_RATE, Q_YAW_RATE, Q_ESC_CYC, Q_ESC_PED, Q_COUNT };
+
+/* One sweep's grid: coll (k) x cyc (i) x ped (j), point (k * ni + i) * nj + j. */
+typedef struct {
+    char *sweep, *vehicle;
+    char *error;              /* why the grid cannot be used, or NULL */
+    axis ax[3];               /* coll, cyc, ped */
+    double *q[Q_COUNT];
+    unsigned char *cause;     /* index into causes, 0 for NULL */
+    char *causes[256];
+    int n_causes;
+} boundary;
+
+typedef struct {
+    int refs;                 /* registrations sharing this struct */
+    int loaded;
+    unsigned data_version;
+    sqlite3_int64 txn_stamp;  /* -1 outside a transaction, else total changes */
+    char *error;              /* why the table cannot be read, or NULL */
+    boundary *b;
+    int nb;
+    const boundary *last;     /* the last one named, for repeated look-ups */
+    char *last_name;
+} rollover_cache;
+
+static void axis_free(axis *a)
+{
+    sqlite3_free(a->v);
+    sqlite3_free(a->inv_dv);
+}
+
+static void boundary_free(boundary *b)
+{
+    sqlite3_free(b->sweep);
+    sqlite3_free(b->vehicle);
+    sqlite3_free(b->error);
+    for (int a = 0; a < 3; a++) axis_free(&b->ax[a]);
+    for (int q = 0; q < Q_COUNT; q++) sqlite3_free(b->q[q]);
+    sqlite3_free(b->cause);
+    for (int c = 1; c < b->n_causes; c++) sqlite3_free(b->causes[c]);
+}
+
+static void cache_clear(rollover_cache *c)
+{
+    for (int i = 0; i < c->nb; i++) boundary_free(&c->b[i]);
+    sqlite3_free(c->b);
+    sqlite3_free(c->error);
+    c->b = NULL;
+    c->nb = 0;
+    c->error = NULL;
+    c->last = NULL;
+    sqlite3_free(c->last_name);
+    c->last_name = NULL;
+    c->loaded = 0;
+}
+
+static void cache_destroy(void *p)
+{
+    rollover_cache *c = p;
+    if (--c->refs > 0) return;
+    cache_clear(c);
+    sqlite3_free(c);
+}
+
+/* ---- reading the table ---- */
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return x < y ? -1 : x > y;
+}
+
+/* The sorted distinct values of x[0..n) with stride; 0 or SQLITE_NOMEM. */
+static int axis_from(axis *a, const double *x, long n, int stride)
+{
+    a->v = sqlite3_malloc64(sizeof *a->v * (sqlite3_uint64)(n ? n : 1));
+    if (!a->v) return SQLITE_NOMEM;
+    for (long r = 0; r < n; r++) a->v[r] = x[r * stride];
+    qsort(a->v, (size_t)n, sizeof *a->v, cmp_double);
+    int m = 0;
+    for (long r = 0; r < n; r++)
+        if (m == 0 || a->v[r] != a->v[m - 1]) a->v[m++] = a->v[r];
+    a->n = m;
+    a->uniform = 0;
+    a->inv_dv = sqlite3_malloc64(sizeof *a->inv_dv * (sqlite3_uint64)m);
+    if (!a->inv_dv) return SQLITE_NOMEM;
+    for (int i = 0; i + 1 < m; i++) a->inv_dv[i] = 1 / (a->v[i + 1] - a->v[i]);
+    if (m >= 2) {
+        double h = (a->v[m - 1] - a->v[0]) / (m - 1), tol = 1e-9 * h;
+        a->uniform = 1;
+        for (int i = 1; i < m && a->uniform; i++)
+            a->uniform = fabs(a->v[i] - (a->v[0] + i * h)) <= tol;
+        a->inv_h = 1 / h;
+    }
+    return SQLITE_OK;
+}
+
+static int intern_cause(boundary *b, const unsigned char *text)
+{
+    if (!text) return 0;
+    if (b->n_causes == 0) b->n_causes = 1;     /* 0 stands for NULL */
+    for (int c = 1; c < b->n_causes; c++)
+        if (strcmp(b->causes[c], (const char *)text) == 0) return c;
+    if (b->n_causes == 256) return 0;
+    b->causes[b->n_causes] = sqlite3_mprintf("%s", text);
+    return b->causes[b->n_causes] ? b->n_causes++ : -1;
+}
+
+/* Nodal gradient of ttc along one axis (central, one-sided at the edges). */
+static double nodal_slope(const boundary *b, int axis_no, int k, int i, int j)
+{
+    const axis *a = &b->ax[axis_no];
+    int at = axis_no == 1 ? i : j, lo = at > 0 ? at - 1 : at, hi = at < a->n - 1 ? at + 1 : at;
+    if (lo == hi) return 0;
+    int ni = b->ax[1].n, nj = b->ax[2].n;
+    long p_lo = axis_no == 1 ? ((long)k * ni + lo) * nj + j : ((long)k * ni + i) * nj + lo;
+    long p_hi = axis_no == 1 ? ((long)k * ni + hi) * nj + j : ((long)k * ni + i) * nj + hi;
+    return (b->q[Q_TTC][p_hi] - b->q[Q_TTC][p_lo]) / (a->v[hi] - a->v[lo]);
+}
+
+/* Builds one sweep's grid from its rows, sorted by coll, cyc, ped; rows hold
+** 7 numbers each: coll, cyc, ped, ttc, max_roll, max_roll_rate, max_yaw_rate. */
+static int boundary_build(boundary *b, const double *rows, const unsigned char **causes,
+                          long n)
+{
+    for (int a = 0; a < 3; a++)
+        if (axis_from(&b->ax[a], rows + a, n, 7)) return SQLITE_NOMEM;
+    int nk = b->ax[0].n, ni = b->ax[1].n, nj = b->ax[2].n;
+    int rect = (long)nk * ni * nj == n;
+    for (long r = 0; rect && r < n; r++)
+        rect = rows[7 * r] == b->ax[0].v[r / ((long)ni * nj)]
+            && rows[7 * r + 1] == b->ax[1].v[(r / nj) % ni]
+            && rows[7 * r + 2] == b->ax[2].v[r % nj];
+    if (!rect) {
+        b->error = sqlite3_mprintf("the grid of '%s' in rollover_boundary is not rectangular "
+                                   "(%lld points for %d x %d x %d axis values)",
+                                   b->sweep, (long long)n, nk, ni, nj);
+        return b->error ? SQLITE_OK : SQLITE_NOMEM;
+    }
+    for (int q = 0; q < Q_COUNT; q++) {
+        b->q[q] = sqlite3_malloc64(sizeof(double) * (sqlite3_uint64)n);
+        if (!b->q[q]) return SQLITE_NOMEM;
+    }
+    b->cause = sqlite3_malloc64((sqlite3_uint64)n);
+    if (!b->cause) return SQLITE_NOMEM;
+    for (long r = 0; r < n; r++) {
+        for (int q = Q_TTC; q <= Q_YAW_RATE; q++) b->q[q][r] = rows[7 * r + 3 + q];
+        int c = intern_cause(b, causes[r]);
+        if (c < 0) return SQLITE_NOMEM;
+        b->cause[r] = (unsigned char)c;
+    }
+    for (int k = 0; k < nk; k++)
+        for (int i = 0; i < ni; i++)
+            for (int j = 0; j < nj; j++) {
+                long p = ((long)k * ni + i) * nj + j;
+                b->q[Q_ESC_CYC][p] = nodal_slope(b, 1, k, i, j);
+                b->q[Q_ESC_PED][p] = nodal_slope(b, 2, k, i, j);
+            }
+    return SQLITE_OK;
+}
+
+static double column_or_nan(sqlite3_stmt *st, int c)
+{
+    return sqlite3_column_type(st, c) == SQLITE_NULL ? NAN : sqlite3_column_double(st, c);
+}
+
+/* Rows of the current sweep, collected before its grid is built. */
+typedef struct {
+    double *rows;
+    const unsigned char **causes;   /* owned copies */
+    long n, cap;
+} row_buffer;
+
+static void rows_reset(row_buffer *rb)
+{
+    for (long r = 0; r < rb->n; r++) sqlite3_free((void *)rb->causes[r]);
+    rb->n = 0;
+}
+
+static int rows_add(row_buffer *rb, sqlite3_stmt *st)
+{
+    if (rb->n == rb->cap) {
+        long cap = rb->cap ? 2 * rb->cap : 1024;
+        double *rows = sqlite3_realloc64(rb->rows, sizeof(double) * 7 * (sqlite3_uint64)cap);
+        if (rows) rb->rows = rows;
+        const unsigned char **c = sqlite3_realloc64((void *)rb->causes,
+                                                    sizeof *c * (sqlite3_uint64)cap);
+        if (c) rb->causes = c;
+        if (!rows || !c) return SQLITE_NOMEM;
+        rb->cap = cap;
+    }
+    double *row = rb->rows + 7 * rb->n;
+    for (int c = 0; c < 3; c++) row[c] = column_or_nan(st, 2 + c);
+    for (int c = 0; c < 4; c++) row[3 + c] = column_or_nan(st, 5 + c);
+    const unsigned char *cause = sqlite3_column_text(st, 9);
+    rb->causes[rb->n] = cause ? (const unsigned char *)sqlite3_mprintf("%s", cause) : NULL;
+    if (cause && !rb->causes[rb->n]) return SQLITE_NOMEM;
+    rb->n++;
+    return SQLITE_OK;
+}
+
+static int finish_sweep(rollover_cache *c, row_buffer *rb, const char *sweep,
+                        const char *vehicle)
+{
+    boundary *b = sqlite3_realloc64(c->b, sizeof *b * (sqlite3_uint64)(c->nb + 1));
+    if (!b) return SQLITE_NOMEM;
+    c->b = b;
+    b = &c->b[c->nb++];
+    memset(b, 0, sizeof *b);
+    b->sweep = sqlite3_mprintf("%s", sweep);
+    b->vehicle = sqlite3_mprintf("%s", vehicle);
+    if (!b->sweep || !b->vehicle) return SQLITE_NOMEM;
+    int rc = boundary_build(b, rb->rows, rb->causes, rb->n);
+    rows_reset(rb);
+    return rc;
+}
+
+/* Reads rollover_boundary into c; SQLITE_OK (c->error may say why it is
+** unusable) or SQLITE_NOMEM. */
+static int cache_load(rollover_cache *c, sqlite3 *db)
+{
+    static const char sql[] =
+        "SELECT sweep, vehicle, coll, cyc, ped, ttc, max_roll_deg, max_roll_rate_dps,"
+        " max_yaw_rate_dps, cause FROM main.rollover_boundary ORDER BY sweep, coll, cyc, ped";
+    sqlite3_stmt *st;
+    cache_clear(c);
+    int rc = sqlite3_prepare_v2(db, sql, -1, &st, NULL);
+    if (rc != SQLITE_OK) {
+        const char *msg = sqlite3_errmsg(db);
+        c->error = strstr(msg, "no such table")
+            ? sqlite3_mprintf("no rollover_boundary table (hfdm-sweep makes one; schema: "
+                              "sql/rollover.sql)")
+            : sqlite3_mprintf("cannot read rollover_boundary: %s", msg);
+        return c->error ? SQLITE_OK : SQLITE_NOMEM;
+    }
+    row_buffer rb = {NULL, NULL, 0, 0};
+    char *sweep = NULL, *vehicle = NULL;
+    while (rc == SQLITE_OK && (rc = sqlite3_step(st)) == SQLITE_ROW) {
+        const char *s = (const char *)sqlite3_column_text(st, 0);
+        const char *v = (const char *)sqlite3_column_text(st, 1);
+        rc = SQLITE_OK;
+        if (!s) s = "";
+        if (!sweep || strcmp(s, sweep) != 0) {
+            if (sweep) rc = finish_sweep(c, &rb, sweep, vehicle);
+            sqlite3_free(sweep);
+            sqlite3_free(vehicle);
+            sweep = sqlite3_mprintf("%s", s);
+            vehicle = sqlite3_mprintf("%s", v ? v : "");
+            if (!sweep || !vehicle) rc = SQLITE_NOMEM;
+        }
+        if (rc == SQLITE_OK) rc = rows_add(&rb, st);
+    }
+    if (rc == SQLITE_DONE) rc = sweep ? finish_sweep(c, &rb, sweep, vehicle) : SQLITE_OK;
+    if (rc != SQLITE_OK && rc != SQLITE_NOMEM) {
+        c->error = sqlite3_mprintf("cannot read rollover_boundary: %s", sqlite3_errmsg(db));
+        rc = c->error ? SQLITE_OK : SQLITE_NOMEM;
+    }
+    sqlite3_finalize(st);
+    rows_reset(&rb);
+    sqlite3_free(rb.rows);
+    sqlite3_free((void *)rb.causes);
+    sqlite3_free(sweep);
+    sqlite3_free(vehicle);
+    if (rc == SQLITE_OK) c->loaded = 1;
+    else cache_clear(c);
+    return rc;
+}
+
+/* Brings the cache up to date, checked once per statement; SQLITE_OK or NOMEM. */
+static int cache_refresh(sqlite3_context *ctx, rollover_cache *c)
+{
+    static const char checked_marker;    /* only its address is used */
+    if (c->loaded && sqlite3_get_auxdata(ctx, -1) == &checked_marker) return SQLITE_OK;
+    sqlite3 *db = sqlite3_context_db_handle(ctx);
+    /* The pager learns of other connections' commits when a read transaction
+    ** starts, which a statement touching no table of main has not done yet:
+    ** a nested read makes the data version current. */
+    sqlite3_stmt *st;
+    if (sqlite3_prepare_v2(db, "PRAGMA main.data_version", -1, &st, NULL) == SQLITE_OK)
+        sqlite3_step(st);
+    sqlite3_finalize(st);
+    unsigned version = 0;
+    sqlite3_file_control(db, "main", SQLITE_FCNTL_DATA_VERSION, &version);
+    sqlite3_int64 stamp = sqlite3_get_autocommit(db) ? -1 : sqlite3_total_changes64(db);
+    if (!c->loaded || version != c->data_version || stamp != c->txn_stamp) {
+        int rc = cache_load(c, db);
+        if (rc != SQLITE_OK) return rc;
+        c->data_version = version;
+        c->txn_stamp = stamp;
+    }
+    sqlite3_set_auxdata(ctx, -1, (void *)&checked_marker, NULL);
+    return SQLITE_OK;
+}
+
+/* ---- look-ups ---- */
+
+static const char *function_name(int q, int cause)
+{
+    static const char *const names[] = {"rollover_ttc", "rollover_max_roll",
+        "rollover_max_roll_rate", "rollover_max_yaw_rate", "rollover_escape_cyc",
+        "rollover_escape_ped"};
+    return cause ? "rollover_cause" : names[q];
+}
+
+static void error_for(sqlite3_context *ctx, const char *fn, const char *fmt, const char *a,
+                      const char *b)
+{
+    char *msg = sqlite3_mprintf(fmt, a, b);
+    char *full = msg ? sqlite3_mprintf("%s(): %s", fn, msg) : NULL;
+    if (full) sqlite3_result_error(ctx, full, -1);
+    else sqlite3_result_error_nomem(ctx);
+    sqlite3_free(msg);
+    sqlite3_free(full);
+}
+
+/* The list "a, b, c" of the sweeps matching vehicle (all if NULL). */
+static char *sweep_list(const rollover_cache *c, const char *vehicle)
+{
+    char *s = NULL;
+    for (int i = 0; i < c->nb; i++) {
+        if (vehicle && strcmp(c->b[i].vehicle, vehicle) != 0) continue;
+        char *t = sqlite3_mprintf("%s%s%s", s ? s : "", s ? ", " : "", c->b[i].sweep);
+        sqlite3_free(s);
+        if (!t) return NULL;
+        s = t;
+    }
+    return s;
+}
+
+/* The boundary named by the optional 4th argument; NULL after an error or for
+** a NULL name. */
+static const boundary *find_boundary(sqlite3_context *ctx, rollover_cache *c, const char *fn,
+                                     int argc, sqlite3_value **argv)
+{
+    if (c->error) {
+        error_for(ctx, fn, "%s%s", c->error, "");
+        return NULL;
+    }
+    const boundary *found = NULL;
+    const char *name = NULL;
+    if (argc < 4) {
+        if (c->nb == 1) found = &c->b[0];
+        else if (c->nb == 0) error_for(ctx, fn, "rollover_boundary is empty%s%s", "", "");
+        else {
+            char *list = sweep_list(c, NULL);
+            if (!list) { sqlite3_result_error_nomem(ctx); return NULL; }
+            error_for(ctx, fn, "rollover_boundary holds several sweeps (%s): name the vehicle "
+                      "or sweep as the 4th argument%s", list, "");
+            sqlite3_free(list);
+        }
+    } else {
+        name = (const char *)sqlite3_value_text(argv[3]);
+        if (!name) return NULL;
+        if (c->last && strcmp(c->last_name, name) == 0) return c->last;
+        int matches = 0;
+        for (int i = 0; i < c->nb && !found; i++)
+            if (strcmp(c->b[i].sweep, name) == 0) found = &c->b[i];
+        for (int i = 0; i < c->nb && !found; i++)
+            matches += strcmp(c->b[i].vehicle, name) == 0;
+        for (int i = 0; i < c->nb && !found && matches == 1; i++)
+            if (strcmp(c->b[i].vehicle, name) == 0) found = &c->b[i];
+        if (!found && matches == 0) {
+            error_for(ctx, fn, "no boundary for vehicle '%s' in rollover_boundary%s", name, "");
+        } else if (!found) {
+            char *list = sweep_list(c, name);
+            if (!list) { sqlite3_result_error_nomem(ctx); return NULL; }
+            error_for(ctx, fn, "vehicle '%s' has several sweeps in rollover_boundary (%s): "
+                      "name one", name, list);
+            sqlite3_free(list);
+        }
+    }
+    if (found && found->error) {
+        error_for(ctx, fn, "%s%s", found->error, "");
+        return NULL;
+    }
+    if (found && name) {     /* remember it for the next row */
+        char *copy = sqlite3_mprintf("%s", name);
+        if (copy) {
+            sqlite3_free(c->last_name);
+            c->last_name = copy;
+            c->last = found;
+        }
+    }
+    return found;
+}
+
+/* Cell of x on an axis: lower index and fraction in [0, 1]; -1 outside. At a
+** grid point the fraction is exactly 0 (1 at the last one), so values there
+** are exact. */
+static inline int axis_cell(const axis *a, double x, double *t)
+{
+    const double *v = a->v;
+    int n = a->n, c;
+    if (!(x >= v[0] && x <= v[n - 1])) return -1;
+    if (n == 1) { *t = 0; return 0; }
+    if (a->uniform) {
+        c = (int)((x - v[0]) * a->inv_h);
+        if (c > n - 2) c = n - 2;
+        if (x < v[c]) c--;                          /* rounding either way */
+        else if (c < n - 2 && x >= v[c + 1]) c++;
+    } else {
+        int lo = 0, hi = n - 2;
+        while (lo < hi) {
+            int mid = (lo + hi + 1) / 2;
+            if (v[mid] <= x) lo = mid; else hi = mid - 1;
+        }
+        c = lo;
+    }
+    double f = x == v[c + 1] ? 1 : (x - v[c]) * a->inv_dv[c];
+    *t = f < 0 ? 0 : f > 1 ? 1 : f;
+    return c;
+}
+
+/* Locates (coll, cyc, ped); 0 and the cell, or -1 outside the grid. */
+static inline int locate(const boundary *b, const double x[3], int cell[3], double t[3])
+{
+    for (int a = 0; a < 3; a++)
+        if ((cell[a] = axis_cell(&b->ax[a], x[a], &t[a])) < 0) return -1;
+    return 0;
+}
+
+/* Trilinear interpolation; a corner with zero weight is skipped, so a failed
+** (NaN) neighbour does not spoil a value on a cell's face or edge. */
+static double interpolate(const boundary *b, const double *q, const int cell[3],
+                          const double t[3])
+{
+    long sj = 1, si = b->ax[2].n, sk = (long)b->ax[1].n * si;
+    const double *p = q + cell[0] * sk + cell[1] * si + cell[2];
+    long dk = b->ax[0].n > 1 ? sk : 0, di = b->ax[1].n > 1 ? si : 0, dj = b->ax[2].n > 1 ? sj : 0;
+    double u = t[0], v = t[1], w = t[2], u1 = 1 - u, v1 = 1 - v, w1 = 1 - w;
+    /* (1 - t) a + t b: exactly a at t = 0 and b at t = 1 */
+    double c00 = w1 * p[0] + w * p[dj], c01 = w1 * p[di] + w * p[di + dj];
+    double c10 = w1 * p[dk] + w * p[dk + dj], c11 = w1 * p[dk + di] + w * p[dk + di + dj];
+    double r = u1 * (v1 * c00 + v * c01) + u * (v1 * c10 + v * c11);
+    if (!isnan(r)) return r;
+    double sum = 0;            /* slow path: some corner is NaN */
+    for (int corner = 0; corner < 8; corner++) {
+        double wt = 1;
+        long off = 0;
+        for (int a = 0; a < 3; a++) {
+            int up = corner >> a & 1;
+            wt *= up ? t[a] : 1 - t[a];
+            off += up ? (a == 0 ? dk : a == 1 ? di : dj) : 0;
+        }
+        if (wt == 0) continue;
+        if (isnan(p[off])) return NAN;
+        sum += wt * p[off];
+    }
+    return sum;
+}
+
+/* The work of every function: arguments, cache, boundary, cell. */
+static const boundary *prepare_call(sqlite3_context *ctx, int argc, sqlite3_value **argv,
+                                    const char *fn, int cell[3], double t[3])
+{
+    double cyc, ped, coll;
+    if (!hfdm_arg_double(argv[0], &cyc) || !hfdm_arg_double(argv[1], &ped)
+        || !hfdm_arg_double(argv[2], &coll))
+        return NULL;
+    rollover_cache *c = sqlite3_user_data(ctx);
+    if (cache_refresh(ctx, c) != SQLITE_OK) {
+        sqlite3_result_error_nomem(ctx);
+        return NULL;
+    }
+    const boundary *b = find_boundary(ctx, c, fn, argc, argv);
+    double x[3] = {coll, cyc, ped};
+    if (!b || locate(b, x, cell, t)) return NULL;
+    return b;
+}
+
+static void quantity(sqlite3_context *ctx, int argc, sqlite3_value **argv, int q)
+{
+    int cell[3];
+    double t[3];
+    const boundary *b = prepare_call(ctx, argc, argv, function_name(q, 0), cell, t);
+    if (!b) return;    /* NULL, or the error already set */
+    double v = interpolate(b, b->q[q], cell, t);
+    if (!isnan(v)) sqlite3_result_double(ctx, v);
+}
+
+static void ttc_func(sqlite3_context *x, int n, sqlite3_value **v) { quantity(x, n, v, Q_TTC); }
+static void roll_func(sqlite3_context *x, int n, sqlite3_value **v) { quantity(x, n, v, Q_ROLL); }
+static void roll_rate_func(sqlite3_context *x, int n, sqlite3_value **v)
+{
+    quantity(x, n, v, Q_ROLL_RATE);
+}
+static void yaw_rate_func(sqlite3_context *x, int n, sqlite3_value **v)
+{
+    quantity(x, n, v, Q_YAW_RATE);
+}
+static void escape_cyc_func(sqlite3_context *x, int n, sqlite3_value **v)
+{
+    quantity(x, n, v, Q_ESC_CYC);
+}
+static void escape_ped_func(sqlite3_context *x, int n, sqlite3_value **v)
+{
+    quantity(x, n, v, Q_ESC_PED);
+}
+
+/* The cause at the nearest grid point (ties toward the lower index). */
+static void cause_func(sqlite3_context *ctx, int argc, sqlite3_value **argv)
+{
+    int cell[3];
+    double t[3];
+    const boundary *b = prepare_call(ctx, argc, argv, function_name(0, 1), cell, t);
+    if (!b) return;
+    int ni = b->ax[1].n, nj = b->ax[2].n, idx[3];
+    for (int a = 0; a < 3; a++) idx[a] = cell[a] + (t[a] > 0.5);
+    int c = b->cause[((long)idx[0] * ni + idx[1]) * nj + idx[2]];
+    if (c) sqlite3_result_text(ctx, b->causes[c], -1, SQLITE_TRANSIENT);
+}
+
+int hfdm_register_rollover(sqlite3 *db)
+{
+    static const hfdm_function functions[] = {
+        {"rollover_ttc", 3, SQLITE_UTF8, ttc_func},
+        {"rollover_ttc", 4, SQLITE_UTF8, ttc_func},
+        {"rollover_max_roll", 3, SQLITE_UTF8, roll_func},
+        {"rollover_max_roll", 4, SQLITE_UTF8, roll_func},
+        {"rollover_max_roll_rate", 3, SQLITE_UTF8, roll_rate_func},
+        {"rollover_max_roll_rate", 4, SQLITE_UTF8, roll_rate_func},
+        {"rollover_max_yaw_rate", 3, SQLITE_UTF8, yaw_rate_func},
+        {"rollover_max_yaw_rate", 4, SQLITE_UTF8, yaw_rate_func},
+        {"rollover_cause", 3, SQLITE_UTF8, cause_func},
+        {"rollover_cause", 4, SQLITE_UTF8, cause_func},
+        {"rollover_escape_cyc", 3, SQLITE_UTF8, escape_cyc_func},
+        {"rollover_escape_cyc", 4, SQLITE_UTF8, escape_cyc_func},
+        {"rollover_escape_ped", 3, SQLITE_UTF8, escape_ped_func},
+        {"rollover_escape_ped", 4, SQLITE_UTF8, escape_ped_func},
+    };
+    rollover_cache *c = sqlite3_malloc(sizeof *c);
+    if (!c) return SQLITE_NOMEM;
+    memset(c, 0, sizeof *c);
+    c->refs = 1;     /* ours until the loop ends */
+    int rc = SQLITE_OK;
+    for (size_t i = 0; rc == SQLITE_OK && i < sizeof functions / sizeof functions[0]; i++) {
+        c->refs++;   /* dropped by cache_destroy, also when the registration fails */
+        rc = sqlite3_create_function_v2(db, functions[i].name, functions[i].n_arg,
+                                        functions[i].flags, c, functions[i].func, NULL, NULL,
+                                        cache_destroy);
+    }
+    cache_destroy(c);
+    return rc;
+}

@@ -1,0 +1,175 @@
+/*
+** bench_rollover.c: cost of the rollover boundary look-ups and sweep throughput.
+**
+**   build/bench/bench_rollover [BUILD_DIR]     (default build)
+**
+** 1. Per row, rollover_ttc(cyc, ped, coll) against the plain scan
+**    SELECT count(*) FROM t WHERE cyc + ped + coll < 0 over the same rows,
+**    for a 41 x 41 x 3 and a 201 x 201 x 11 grid (target: within 1.5x of
+**    the scan, and the two grids within 10 % of each other).
+** 2. Sweep throughput in runs/s with --jobs 1 and 2, and the scaling: with
+**    BUILD/hfdm-sweep if it has the flight model, else with the tests-only
+**    analytic double (build/tests/hfdm-sweep-double) made CPU-bound by
+**    HFDM_DOUBLE_SPIN_US (labelled as such: that measures the machinery).
+*/
+#include <sqlite3.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#define ROWS 1000000
+#define REPEAT 5
+
+static double now_s(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return t.tv_sec + t.tv_nsec * 1e-9;
+}
+
+static void exec_or_die(sqlite3 *db, const char *sql)
+{
+    char *err = NULL;
+    if (sqlite3_exec(db, sql, NULL, NULL, &err) != SQLITE_OK) {
+        fprintf(stderr, "bench_rollover: %s\n  in: %.200s\n", err, sql);
+        exit(1);
+    }
+}
+
+/* Best time of REPEAT runs of a one-value query [s]. */
+static double best_time(sqlite3 *db, const char *sql, long long *result)
+{
+    double best = 1e30;
+    for (int r = 0; r < REPEAT; r++) {
+        sqlite3_stmt *st;
+        if (sqlite3_prepare_v2(db, sql, -1, &st, NULL) != SQLITE_OK) {
+            fprintf(stderr, "bench_rollover: %s\n", sqlite3_errmsg(db));
+            exit(1);
+        }
+        double t0 = now_s();
+        if (sqlite3_step(st) != SQLITE_ROW) {
+            fprintf(stderr, "bench_rollover: %s\n", sqlite3_errmsg(db));
+            exit(1);
+        }
+        double t = now_s() - t0;
+        *result = sqlite3_column_int64(st, 0);
+        sqlite3_finalize(st);
+        if (t < best) best = t;
+    }
+    return best;
+}
+
+/* A database with one boundary of nc x n x n points and ROWS query rows. */
+static sqlite3 *make_db(const char *ext, int n, int nc)
+{
+    sqlite3 *db;
+    char sql[2048];
+    sqlite3_open(":memory:", &db);
+    sqlite3_enable_load_extension(db, 1);
+    char *err = NULL;
+    if (sqlite3_load_extension(db, ext, NULL, &err) != SQLITE_OK) {
+        fprintf(stderr, "bench_rollover: cannot load %s: %s\n", ext, err);
+        exit(1);
+    }
+    exec_or_die(db, "CREATE TABLE rollover_boundary (sweep TEXT NOT NULL, vehicle TEXT NOT NULL,"
+                " coll REAL NOT NULL, cyc REAL NOT NULL, ped REAL NOT NULL, ttc REAL, cause TEXT,"
+                " max_roll_deg REAL, max_roll_rate_dps REAL, max_yaw_rate_dps REAL,"
+                " status TEXT NOT NULL, message TEXT, PRIMARY KEY (sweep, coll, cyc, ped))"
+                " WITHOUT ROWID");
+    /* A smooth bowl of ttc: the values do not matter, only the grid size. */
+    snprintf(sql, sizeof sql,
+             "WITH RECURSIVE k(v) AS (SELECT 0 UNION ALL SELECT v + 1 FROM k WHERE v < %d),"
+             " i(v) AS (SELECT 0 UNION ALL SELECT v + 1 FROM i WHERE v < %d)"
+             " INSERT INTO rollover_boundary SELECT 'b', 'b', 20 + 20.0 * k.v / %d,"
+             " -150 + 300.0 * a.v / %d, -150 + 300.0 * b.v / %d,"
+             " 10 * exp(-((-150 + 300.0 * a.v / %d) * (-150 + 300.0 * a.v / %d)"
+             " + (-150 + 300.0 * b.v / %d) * (-150 + 300.0 * b.v / %d)) / 20000.0),"
+             " 'roll_angle', 1, 1, 1, 'ok', NULL FROM k, i a, i b",
+             nc - 1, n - 1, nc > 1 ? nc - 1 : 1, n - 1, n - 1, n - 1, n - 1, n - 1, n - 1);
+    exec_or_die(db, sql);
+    exec_or_die(db, "CREATE TABLE t(cyc REAL, ped REAL, coll REAL)");
+    snprintf(sql, sizeof sql,
+             "WITH RECURSIVE r(x) AS (SELECT 0 UNION ALL SELECT x + 1 FROM r WHERE x < %d)"
+             " INSERT INTO t SELECT (abs(random()) %% 3000000) / 10000.0 - 150,"
+             " (abs(random()) %% 3000000) / 10000.0 - 150,"
+             " 20 + (abs(random()) %% 200000) / 10000.0 FROM r", ROWS - 1);
+    exec_or_die(db, sql);
+    return db;
+}
+
+static void lookup_bench(const char *ext)
+{
+    static const int sizes[2][2] = {{41, 3}, {201, 11}};
+    double ratio[2];
+    for (int s = 0; s < 2; s++) {
+        sqlite3 *db = make_db(ext, sizes[s][0], sizes[s][1]);
+        long long n0, n1;
+        double warm = best_time(db, "SELECT count(*) FROM t WHERE rollover_ttc(cyc, ped, coll) < 5",
+                                &n1);
+        (void)warm;
+        double base = best_time(db, "SELECT count(*) FROM t WHERE cyc + ped + coll < 0", &n0);
+        double ttc = best_time(db, "SELECT count(*) FROM t WHERE rollover_ttc(cyc, ped, coll) < 5",
+                               &n1);
+        double named = best_time(db, "SELECT count(*) FROM t WHERE"
+                                 " rollover_ttc(cyc, ped, coll, 'b') < 5", &n1);
+        ratio[s] = ttc / base;
+        printf("grid %dx%dx%d (%d points): scan %.1f ns/row, rollover_ttc %.1f ns/row "
+               "(ratio %.2f), with vehicle argument %.1f ns/row (ratio %.2f)\n",
+               sizes[s][0], sizes[s][0], sizes[s][1], sizes[s][0] * sizes[s][0] * sizes[s][1],
+               base / ROWS * 1e9, ttc / ROWS * 1e9, ttc / base, named / ROWS * 1e9,
+               named / base);
+        sqlite3_close(db);
+    }
+    printf("ratio rollover_ttc / scan: %.2f (41x41x3), %.2f (201x201x11); "
+           "large / small grid %.2f\n", ratio[0], ratio[1], ratio[1] / ratio[0]);
+}
+
+/* Runs one sweep from scratch; runs per second. */
+static double sweep_rate(const char *tool, const char *env, int jobs, int points)
+{
+    char cmd[2048];
+    const char *db = "/tmp/bench_rollover_sweep.db";
+    snprintf(cmd, sizeof cmd, "rm -f %s %s-wal %s-shm; %s %s --db %s --vehicle bo105 "
+             "--taxi-speed 3 --coll 30 --cyc -150:150:%d --ped -150:150:%d --jobs %d --quiet",
+             db, db, db, env, tool, db, points, points, jobs);
+    double t0 = now_s();
+    int rc = system(cmd);
+    double t = now_s() - t0;
+    if (rc != 0) {
+        fprintf(stderr, "bench_rollover: sweep failed: %s\n", cmd);
+        return 0;
+    }
+    snprintf(cmd, sizeof cmd, "rm -f %s %s-wal %s-shm", db, db, db);
+    if (system(cmd)) {}
+    return points * points / t;
+}
+
+static void sweep_bench(const char *build)
+{
+    char real[1024], dbl[1024];
+    snprintf(real, sizeof real, "%s/hfdm-sweep", build);
+    snprintf(dbl, sizeof dbl, "%s/tests/hfdm-sweep-double", build);
+    /* The real tool says so when it was built without the flight model. */
+    char probe[1200];
+    snprintf(probe, sizeof probe, "%s --help >/dev/null 2>&1", real);
+    int have_model = access(real, X_OK) == 0 && system(probe) == 0;
+    const char *tool = have_model ? real : dbl;
+    const char *env = have_model ? "" : "HFDM_DOUBLE_SPIN_US=2000";
+    int points = have_model ? 5 : 21;
+    double r1 = sweep_rate(tool, env, 1, points), r2 = sweep_rate(tool, env, 2, points);
+    printf("sweep (%s, %d points): %.1f runs/s with 1 job, %.1f with 2: scaling %.2f\n",
+           have_model ? "flight model" : "tests-only double, 2 ms of CPU per run",
+           points * points, r1, r2, r1 > 0 ? r2 / r1 : 0);
+}
+
+int main(int argc, char **argv)
+{
+    const char *build = argc > 1 ? argv[1] : "build";
+    char ext[1024];
+    snprintf(ext, sizeof ext, "%s/hfdm", build);
+    lookup_bench(ext);
+    sweep_bench(build);
+    return 0;
+}
