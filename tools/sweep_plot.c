@@ -1,14 +1,467 @@
 /*
-** sweep_plot.c: hfdm-sweep plot (SVG maps of a sweep).
+** sweep_plot.c: hfdm-sweep plot: SVG maps of a sweep (the paper's Figs. 11, 12, 15).
+**
+** For each collective of each sweep: a map of ttc over (lateral cyclic, pedal)
+** with contour lines at the given levels, and one of the maximum roll angle,
+** black where the roll limit was reached (Fig. 11). Each grid point colours
+** the cell around it (boundaries half-way to its neighbours); contours come
+** from marching squares on the grid points, with the saddle cases decided by
+** the cell's mean. Failed points are grey. Plain SVG 1.1, no scripts.
 */
+#include <errno.h>
+#include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
 
 #include "sweep.h"
 
+#define PX 90.0        /* plot area: left, top, size */
+#define PY 50.0
+#define PS 480.0
+
+typedef struct {
+    double *cyc, *ped, *v;    /* axes and values v[i * nj + j] (NaN for none) */
+    int ni, nj;
+} map;
+
+typedef struct {
+    const char *title, *unit_title;
+    double lo, hi;            /* colour scale */
+    double black_from;        /* values at or above are black (NaN: none) */
+    const double *levels;
+    int n_levels;
+    int ramp;                 /* 0: red to green (ttc), 1: dark to light (roll) */
+} map_style;
+
+static void colour(const map_style *s, double v, char out[8])
+{
+    static const double stops[2][5][3] = {
+        {{127, 0, 0}, {215, 48, 31}, {252, 141, 89}, {254, 224, 139}, {26, 152, 80}},
+        {{68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}},
+    };
+    if (isnan(v)) { strcpy(out, "#999999"); return; }
+    if (!isnan(s->black_from) && v >= s->black_from) { strcpy(out, "#000000"); return; }
+    double f = s->hi > s->lo ? (v - s->lo) / (s->hi - s->lo) : 1;
+    f = f < 0 ? 0 : f > 1 ? 1 : f;
+    int k = f >= 1 ? 3 : (int)(f * 4);
+    double t = f * 4 - k;
+    const double *a = stops[s->ramp][k], *b = stops[s->ramp][k + 1];
+    snprintf(out, 8, "#%02x%02x%02x", (int)(a[0] + t * (b[0] - a[0])),
+             (int)(a[1] + t * (b[1] - a[1])), (int)(a[2] + t * (b[2] - a[2])));
+}
+
+static double sx(const map *m, double cyc)
+{
+    return PX + PS * (cyc - m->cyc[0]) / (m->cyc[m->ni - 1] - m->cyc[0]);
+}
+
+static double sy(const map *m, double ped)
+{
+    return PY + PS - PS * (ped - m->ped[0]) / (m->ped[m->nj - 1] - m->ped[0]);
+}
+
+static void xml_text(FILE *f, const char *s)
+{
+    for (; *s; s++) {
+        switch (*s) {
+        case '&': fputs("&amp;", f); break;
+        case '<': fputs("&lt;", f); break;
+        case '>': fputs("&gt;", f); break;
+        case '"': fputs("&quot;", f); break;
+        default: fputc(*s, f);
+        }
+    }
+}
+
+/* Round tick spacing (1, 2 or 5 times a power of ten) for about 6 ticks. */
+static double tick_step(double range)
+{
+    double raw = range / 6, p = pow(10, floor(log10(raw))), r = raw / p;
+    return (r < 1.5 ? 1 : r < 3.5 ? 2 : r < 7.5 ? 5 : 10) * p;
+}
+
+static void axes(FILE *f, const map *m)
+{
+    fprintf(f, "<rect x=\"%g\" y=\"%g\" width=\"%g\" height=\"%g\" fill=\"none\" "
+            "stroke=\"#000\"/>\n", PX, PY, PS, PS);
+    for (int ax = 0; ax < 2; ax++) {
+        double lo = ax ? m->ped[0] : m->cyc[0], hi = ax ? m->ped[m->nj - 1] : m->cyc[m->ni - 1];
+        double step = tick_step(hi - lo);
+        for (double t = ceil(lo / step) * step; t <= hi + 1e-9 * step; t += step) {
+            char label[32];
+            sweep_format_double(label, sizeof label, fabs(t) < 1e-9 * step ? 0 : t);
+            if (ax == 0)
+                fprintf(f, "<line x1=\"%.2f\" y1=\"%g\" x2=\"%.2f\" y2=\"%g\" stroke=\"#000\"/>"
+                        "<text x=\"%.2f\" y=\"%g\" text-anchor=\"middle\">%s</text>\n",
+                        sx(m, t), PY + PS, sx(m, t), PY + PS + 6, sx(m, t), PY + PS + 20, label);
+            else
+                fprintf(f, "<line x1=\"%g\" y1=\"%.2f\" x2=\"%g\" y2=\"%.2f\" stroke=\"#000\"/>"
+                        "<text x=\"%g\" y=\"%.2f\" text-anchor=\"end\">%s</text>\n",
+                        PX - 6, sy(m, t), PX, sy(m, t), PX - 9, sy(m, t) + 4, label);
+        }
+    }
+    fprintf(f, "<text x=\"%g\" y=\"%g\" text-anchor=\"middle\">lateral cyclic [%%]</text>\n",
+            PX + PS / 2, PY + PS + 42);
+    fprintf(f, "<text transform=\"translate(%g %g) rotate(-90)\" text-anchor=\"middle\">"
+            "pedal [%%]</text>\n", PX - 52, PY + PS / 2);
+}
+
+static void cells(FILE *f, const map *m, const map_style *s)
+{
+    for (int i = 0; i < m->ni; i++)
+        for (int j = 0; j < m->nj; j++) {
+            double x0 = i > 0 ? (sx(m, m->cyc[i - 1]) + sx(m, m->cyc[i])) / 2 : PX;
+            double x1 = i < m->ni - 1 ? (sx(m, m->cyc[i]) + sx(m, m->cyc[i + 1])) / 2 : PX + PS;
+            double y0 = j < m->nj - 1 ? (sy(m, m->ped[j]) + sy(m, m->ped[j + 1])) / 2 : PY;
+            double y1 = j > 0 ? (sy(m, m->ped[j - 1]) + sy(m, m->ped[j])) / 2 : PY + PS;
+            char c[8];
+            colour(s, m->v[i * m->nj + j], c);
+            fprintf(f, "<rect x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" height=\"%.2f\" fill=\"%s\"/>\n",
+                    x0, y0, x1 - x0 + 0.3, y1 - y0 + 0.3, c);
+        }
+}
+
+/* Where the level crosses the edge between two corners (screen coordinates). */
+static void cross(const map *m, int i0, int j0, int i1, int j1, double level, double *x,
+                  double *y)
+{
+    double a = m->v[i0 * m->nj + j0], b = m->v[i1 * m->nj + j1];
+    double t = a == b ? 0.5 : (level - a) / (b - a);
+    *x = sx(m, m->cyc[i0] + t * (m->cyc[i1] - m->cyc[i0]));
+    *y = sy(m, m->ped[j0] + t * (m->ped[j1] - m->ped[j0]));
+}
+
+/* Marching squares: the segments of one level as one path. */
+static void contour(FILE *f, const map *m, double level)
+{
+    /* corners 0 (i, j), 1 (i+1, j), 2 (i+1, j+1), 3 (i, j+1); edges 0: 0-1,
+    ** 1: 1-2, 2: 2-3, 3: 3-0; per case, up to two segments as edge pairs */
+    static const signed char seg[16][4] = {
+        {-1}, {3, 0, -1}, {0, 1, -1}, {3, 1, -1}, {1, 2, -1}, {3, 0, 1, 2}, {0, 2, -1},
+        {3, 2, -1}, {2, 3, -1}, {0, 2, -1}, {0, 1, 2, 3}, {1, 2, -1}, {1, 3, -1}, {0, 1, -1},
+        {3, 0, -1}, {-1}};
+    static const int di[4] = {0, 1, 1, 0}, dj[4] = {0, 0, 1, 1};
+    fprintf(f, "<path class=\"contour\" fill=\"none\" stroke=\"#000\" stroke-width=\"1.5\" "
+            "d=\"");
+    for (int i = 0; i + 1 < m->ni; i++)
+        for (int j = 0; j + 1 < m->nj; j++) {
+            double c[4];
+            int code = 0, bad = 0;
+            for (int k = 0; k < 4; k++) {
+                c[k] = m->v[(i + di[k]) * m->nj + j + dj[k]];
+                bad |= isnan(c[k]);
+                code |= (c[k] >= level) << k;
+            }
+            if (bad) continue;
+            const signed char *s = seg[code];
+            signed char swapped[4];
+            if (code == 5 || code == 10) {
+                /* saddle: the default cuts off the two corners above the level,
+                ** right when the cell's mean is below it */
+                if ((c[0] + c[1] + c[2] + c[3]) / 4 >= level) {
+                    memcpy(swapped, code == 5 ? seg[10] : seg[5], 4);
+                    s = swapped;
+                }
+            }
+            for (int p = 0; p < 4 && s[p] >= 0; p += 2) {
+                double x[2], y[2];
+                for (int e = 0; e < 2; e++) {
+                    int a = s[p + e], b = (a + 1) % 4;
+                    cross(m, i + di[a], j + dj[a], i + di[b], j + dj[b], level, &x[e], &y[e]);
+                }
+                fprintf(f, "M%.2f %.2fL%.2f %.2f", x[0], y[0], x[1], y[1]);
+            }
+        }
+    fprintf(f, "\"/>\n");
+}
+
+static void colour_bar(FILE *f, const map_style *s)
+{
+    double x = PX + PS + 30, w = 20;
+    for (int k = 0; k < 100; k++) {
+        char c[8];
+        colour(s, s->lo + (s->hi - s->lo) * (k + 0.5) / 100, c);
+        fprintf(f, "<rect x=\"%g\" y=\"%.2f\" width=\"%g\" height=\"%.2f\" fill=\"%s\"/>\n", x,
+                PY + PS - PS * (k + 1) / 100, w, PS / 100 + 0.3, c);
+    }
+    fprintf(f, "<rect x=\"%g\" y=\"%g\" width=\"%g\" height=\"%g\" fill=\"none\" "
+            "stroke=\"#000\"/>\n", x, PY, w, PS);
+    double step = tick_step(s->hi - s->lo > 0 ? s->hi - s->lo : 1);
+    for (double t = ceil(s->lo / step) * step; t <= s->hi + 1e-9 * step; t += step) {
+        double y = PY + PS - PS * (s->hi > s->lo ? (t - s->lo) / (s->hi - s->lo) : 1);
+        char label[32];
+        sweep_format_double(label, sizeof label, fabs(t) < 1e-9 * step ? 0 : t);
+        fprintf(f, "<line x1=\"%g\" y1=\"%.2f\" x2=\"%g\" y2=\"%.2f\" stroke=\"#000\"/>"
+                "<text x=\"%g\" y=\"%.2f\">%s</text>\n", x + w, y, x + w + 5, y, x + w + 8,
+                y + 4, label);
+    }
+    for (int l = 0; l < s->n_levels; l++) {
+        double y = PY + PS - PS * (s->levels[l] - s->lo) / (s->hi - s->lo);
+        if (y >= PY && y <= PY + PS)
+            fprintf(f, "<line x1=\"%g\" y1=\"%.2f\" x2=\"%g\" y2=\"%.2f\" stroke=\"#000\" "
+                    "stroke-width=\"1.5\"/>\n", x, y, x + w, y);
+    }
+    fprintf(f, "<text transform=\"translate(%g %g) rotate(-90)\" text-anchor=\"middle\">",
+            x + w + 52, PY + PS / 2);
+    xml_text(f, s->unit_title);
+    fprintf(f, "</text>\n");
+}
+
+static int write_map(const char *path, const map *m, const map_style *s)
+{
+    FILE *f = fopen(path, "w");
+    if (!f) return -1;
+    fprintf(f, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+            "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"%g\" "
+            "height=\"%g\" viewBox=\"0 0 %g %g\" font-family=\"sans-serif\" font-size=\"12\">\n"
+            "<rect width=\"100%%\" height=\"100%%\" fill=\"#fff\"/>\n",
+            PX + PS + 150, PY + PS + 60, PX + PS + 150, PY + PS + 60);
+    fprintf(f, "<text x=\"%g\" y=\"%g\" text-anchor=\"middle\" font-size=\"14\">", PX + PS / 2,
+            PY - 18);
+    xml_text(f, s->title);
+    fprintf(f, "</text>\n");
+    cells(f, m, s);
+    for (int l = 0; l < s->n_levels; l++) contour(f, m, s->levels[l]);
+    axes(f, m);
+    colour_bar(f, s);
+    fprintf(f, "</svg>\n");
+    return fclose(f) == 0 ? 0 : -1;
+}
+
+static int parse_levels(const char *opt, const char *text, double **out, int *n)
+{
+    sweep_axis a;
+    char why[300];
+    if (sweep_axis_parse(&a, text, why, sizeof why)) {
+        fprintf(stderr, "hfdm-sweep: plot: %s: %s (see hfdm-sweep --help)\n", opt, why);
+        return -1;
+    }
+    *out = a.v;
+    *n = a.n;
+    return 0;
+}
+
+/* Reads one collective of a sweep: axes and two quantities. */
+static int read_maps(sqlite3 *db, const char *sweep, double coll, map *ttc, map *roll)
+{
+    sqlite3_stmt *st;
+    if (sqlite3_prepare_v2(db, "SELECT cyc, ped, ttc, max_roll_deg FROM rollover_boundary "
+                           "WHERE sweep = ? AND coll = ? ORDER BY cyc, ped", -1, &st,
+                           NULL) != SQLITE_OK)
+        return -1;
+    sqlite3_bind_text(st, 1, sweep, -1, SQLITE_STATIC);
+    sqlite3_bind_double(st, 2, coll);
+    long n = 0, cap = 0;
+    double *rows = NULL;
+    while (sqlite3_step(st) == SQLITE_ROW) {
+        if (n == cap) {
+            cap = cap ? 2 * cap : 1024;
+            double *r = realloc(rows, sizeof *r * 4 * (size_t)cap);
+            if (!r) break;
+            rows = r;
+        }
+        for (int c = 0; c < 4; c++)
+            rows[4 * n + c] = sqlite3_column_type(st, c) == SQLITE_NULL
+                                  ? NAN : sqlite3_column_double(st, c);
+        n++;
+    }
+    sqlite3_finalize(st);
+    int nj = 0;
+    while (nj < n && rows[4 * nj] == rows[0]) nj++;
+    int ni = nj ? (int)(n / nj) : 0;
+    int ok = ni >= 2 && nj >= 2 && (long)ni * nj == n;
+    for (long r = 0; ok && r < n; r++)
+        ok = rows[4 * r] == rows[4 * (r / nj) * nj] && rows[4 * r + 1] == rows[4 * (r % nj) + 1];
+    if (ok) {
+        map *maps[2] = {ttc, roll};
+        for (int q = 0; q < 2; q++) {
+            maps[q]->ni = ni, maps[q]->nj = nj;
+            maps[q]->cyc = malloc(sizeof(double) * (size_t)ni);
+            maps[q]->ped = malloc(sizeof(double) * (size_t)nj);
+            maps[q]->v = malloc(sizeof(double) * (size_t)n);
+            if (!maps[q]->cyc || !maps[q]->ped || !maps[q]->v) ok = 0;
+            for (int i = 0; ok && i < ni; i++) maps[q]->cyc[i] = rows[4 * (long)i * nj];
+            for (int j = 0; ok && j < nj; j++) maps[q]->ped[j] = rows[4 * j + 1];
+            for (long r = 0; ok && r < n; r++) maps[q]->v[r] = rows[4 * r + 2 + q];
+        }
+    }
+    free(rows);
+    return ok ? 0 : -1;
+}
+
+static void map_free(map *m)
+{
+    free(m->cyc);
+    free(m->ped);
+    free(m->v);
+    memset(m, 0, sizeof *m);
+}
+
+static void safe_name(char *out, size_t n, const char *s)
+{
+    size_t k = 0;
+    for (; *s && k + 1 < n; s++, k++)
+        out[k] = (*s >= 'a' && *s <= 'z') || (*s >= 'A' && *s <= 'Z') || (*s >= '0' && *s <= '9')
+                 || *s == '.' || *s == '-' || *s == '_' ? *s : '_';
+    out[k] = 0;
+}
+
+/* All maps of one sweep; the number written, or -1. */
+static int plot_sweep(sqlite3 *db, const char *sweep, const char *vehicle, const char *dir,
+                      const map_style *ttc_style, const map_style *roll_style)
+{
+    double window = NAN, roll_limit = NAN;
+    sqlite3_stmt *st;
+    if (sqlite3_prepare_v2(db, "SELECT t_end_s - t_apply_s, roll_limit_deg FROM rollover_sweep "
+                           "WHERE sweep = ?", -1, &st, NULL) == SQLITE_OK) {
+        sqlite3_bind_text(st, 1, sweep, -1, SQLITE_STATIC);
+        if (sqlite3_step(st) == SQLITE_ROW) {
+            window = sqlite3_column_double(st, 0);
+            roll_limit = sqlite3_column_double(st, 1);
+        }
+    }
+    sqlite3_finalize(st);
+    double max_ttc = 0, max_roll = 0;
+    if (sqlite3_prepare_v2(db, "SELECT max(ttc), max(max_roll_deg) FROM rollover_boundary "
+                           "WHERE sweep = ?", -1, &st, NULL) == SQLITE_OK) {
+        sqlite3_bind_text(st, 1, sweep, -1, SQLITE_STATIC);
+        if (sqlite3_step(st) == SQLITE_ROW) {
+            max_ttc = sqlite3_column_double(st, 0);
+            max_roll = sqlite3_column_double(st, 1);
+        }
+    }
+    sqlite3_finalize(st);
+    if (sqlite3_prepare_v2(db, "SELECT DISTINCT coll FROM rollover_boundary WHERE sweep = ? "
+                           "ORDER BY coll", -1, &st, NULL) != SQLITE_OK)
+        return -1;
+    sqlite3_bind_text(st, 1, sweep, -1, SQLITE_STATIC);
+    int written = 0;
+    char name[128];
+    safe_name(name, sizeof name, sweep);
+    while (sqlite3_step(st) == SQLITE_ROW) {
+        double coll = sqlite3_column_double(st, 0);
+        map ttc = {0}, roll = {0};
+        char c[32], path[1024], title[400];
+        sweep_format_double(c, sizeof c, coll);
+        if (read_maps(db, sweep, coll, &ttc, &roll)) {
+            fprintf(stderr, "hfdm-sweep: plot: sweep '%s' at collective %s %%: not a rectangular "
+                    "grid of at least 2 x 2 points, skipped\n", sweep, c);
+            map_free(&ttc);
+            map_free(&roll);
+            continue;
+        }
+        map_style ts = *ttc_style, rs = *roll_style;
+        ts.hi = isnan(window) ? max_ttc : window;
+        rs.hi = isnan(roll_limit) ? max_roll : roll_limit;
+        rs.black_from = roll_limit * (1 - 1e-9);
+        snprintf(title, sizeof title, "time to critical condition, %s (%s), collective %s %%",
+                 sweep, vehicle, c);
+        ts.title = title;
+        snprintf(path, sizeof path, "%s/%s_coll%s_ttc.svg", dir, name, c);
+        int rc = write_map(path, &ttc, &ts);
+        if (rc == 0) {
+            snprintf(title, sizeof title, "maximum roll angle, %s (%s), collective %s %%", sweep,
+                     vehicle, c);
+            rs.title = title;
+            snprintf(path, sizeof path, "%s/%s_coll%s_max_roll.svg", dir, name, c);
+            rc = write_map(path, &roll, &rs);
+        }
+        map_free(&ttc);
+        map_free(&roll);
+        if (rc) {
+            fprintf(stderr, "hfdm-sweep: plot: cannot write %s: %s\n", path, strerror(errno));
+            written = -1;
+            break;
+        }
+        written += 2;
+    }
+    sqlite3_finalize(st);
+    return written;
+}
+
 int sweep_plot(int argc, char **argv)
 {
-    (void)argc;
-    (void)argv;
-    fprintf(stderr, "hfdm-sweep: plot: not yet\n");
-    return 1;
+    const char *db_path = NULL, *out = NULL, *vehicle = NULL;
+    double *levels = NULL, *roll_levels = NULL;
+    int n_levels = 0, n_roll = 0, status = 2;
+    for (int a = 1; a < argc; a++) {
+        const char *opt = argv[a];
+        if (strcmp(opt, "--help") == 0) {
+            puts("usage: hfdm-sweep plot --db FILE --out DIR [--vehicle V] [--levels 5,10] "
+                 "[--roll-levels 10,20]  (see hfdm-sweep --help)");
+            status = 0;
+            goto done;
+        }
+        if (a + 1 >= argc) {
+            fprintf(stderr, "hfdm-sweep: plot: %s needs a value (see hfdm-sweep --help)\n", opt);
+            goto done;
+        }
+        const char *val = argv[++a];
+        if (strcmp(opt, "--db") == 0) db_path = val;
+        else if (strcmp(opt, "--out") == 0) out = val;
+        else if (strcmp(opt, "--vehicle") == 0) vehicle = val;
+        else if (strcmp(opt, "--levels") == 0) {
+            free(levels);
+            if (parse_levels("--levels", val, &levels, &n_levels)) goto done;
+        } else if (strcmp(opt, "--roll-levels") == 0) {
+            free(roll_levels);
+            if (parse_levels("--roll-levels", val, &roll_levels, &n_roll)) goto done;
+        } else {
+            fprintf(stderr, "hfdm-sweep: plot: unknown option '%s' (see hfdm-sweep --help)\n", opt);
+            goto done;
+        }
+    }
+    if (!db_path || !out) {
+        fprintf(stderr, "hfdm-sweep: plot: --db and --out are required (see hfdm-sweep --help)\n");
+        goto done;
+    }
+    if ((!levels && parse_levels("--levels", "5,10", &levels, &n_levels))
+        || (!roll_levels && parse_levels("--roll-levels", "10,20", &roll_levels, &n_roll)))
+        goto done;
+    status = 1;
+    sqlite3 *db;
+    char err[600];
+    if (sweep_db_open(&db, db_path, 1, 5000, err, sizeof err)) {
+        fprintf(stderr, "hfdm-sweep: plot: %s\n", err);
+        goto done;
+    }
+    sqlite3_stmt *st;
+    if (sqlite3_prepare_v2(db, "SELECT sweep, min(vehicle) FROM rollover_boundary WHERE ?1 IS NULL"
+                           " OR sweep = ?1 OR vehicle = ?1 GROUP BY sweep ORDER BY sweep", -1, &st,
+                           NULL) != SQLITE_OK) {
+        fprintf(stderr, "hfdm-sweep: plot: %s is not a sweep database (%s)\n", db_path,
+                sqlite3_errmsg(db));
+        sqlite3_close(db);
+        goto done;
+    }
+    sqlite3_bind_text(st, 1, vehicle, -1, SQLITE_STATIC);
+    if (mkdir(out, 0777) != 0 && errno != EEXIST) {
+        fprintf(stderr, "hfdm-sweep: plot: cannot make %s: %s\n", out, strerror(errno));
+    } else {
+        map_style ts = {NULL, "ttc [s]", 0, 0, NAN, levels, n_levels, 0};
+        map_style rs = {NULL, "max roll angle [deg] (black: limit reached)", 0, 0, NAN,
+                        roll_levels, n_roll, 1};
+        int sweeps = 0, bad = 0;
+        while (sqlite3_step(st) == SQLITE_ROW) {
+            sweeps++;
+            if (plot_sweep(db, (const char *)sqlite3_column_text(st, 0),
+                           (const char *)sqlite3_column_text(st, 1), out, &ts, &rs) < 0)
+                bad = 1;
+        }
+        if (sweeps == 0 && vehicle)
+            fprintf(stderr, "hfdm-sweep: plot: no sweep of vehicle or sweep '%s' in %s\n",
+                    vehicle, db_path);
+        else if (sweeps == 0)
+            fprintf(stderr, "hfdm-sweep: plot: %s holds no sweep\n", db_path);
+        else if (!bad)
+            status = 0;
+    }
+    sqlite3_finalize(st);
+    sqlite3_close(db);
+done:
+    free(levels);
+    free(roll_levels);
+    return status;
 }

@@ -232,12 +232,34 @@ static void draw_progress(long done, long total, double elapsed, long this_run, 
     fflush(stderr);
 }
 
+/* 1 if the sweep is recorded with this definition (nothing to write), 0 if not
+** or it cannot tell, -1 if it is recorded with another definition. Reads only,
+** so a finished sweep needs no write lock. */
+static int already_recorded(sqlite3 *db, const sweep_def *d, const sweep_options *o,
+                            char *err, size_t errlen)
+{
+    sweep_def stored;
+    char why[400] = "";
+    int rc = 0;
+    if (sqlite3_exec(db, "BEGIN", NULL, NULL, NULL) != SQLITE_OK) return 0;
+    if (sweep_def_load(db, "main", d->sweep, &stored, why, sizeof why) == 1) {
+        rc = sweep_def_compare(&stored, d, 0, o->db_path, "this run", why, sizeof why) ? -1 : 1;
+        if (rc < 0) snprintf(err, errlen, "%s: refusing to mix results (use --sweep NAME for "
+                             "a new sweep, or delete the old one)", why);
+        sweep_def_free(&stored);
+    }
+    sqlite3_exec(db, "COMMIT", NULL, NULL, NULL);
+    return rc;
+}
+
 /* Open, check or record the definition, switch to WAL: the database is left as
 ** it was when anything here fails. */
 static int prepare_db(sqlite3 **db, const sweep_def *d, const sweep_options *o, char *err,
                       size_t errlen)
 {
     if (sweep_db_open(db, o->db_path, 0, o->busy_ms, err, errlen)) return -1;
+    int known = already_recorded(*db, d, o, err, errlen);
+    if (known) return known > 0 ? 0 : -1;
     int rc = sqlite3_exec(*db, "BEGIN IMMEDIATE", NULL, NULL, NULL);
     if (rc != SQLITE_OK) {
         sweep_db_error(*db, rc, o->db_path, o->busy_ms, "start a transaction", err, errlen);
@@ -364,6 +386,19 @@ static int write_results(sweep_shared *sh, sweep_writer *w, long done0, long tot
     return rc;
 }
 
+/* Whether results could be written now (checked before computing any). */
+static int can_write(sqlite3 *db, const sweep_options *o, char *err, size_t errlen)
+{
+    int rc = sqlite3_db_readonly(db, "main") == 1 ? SQLITE_READONLY
+                                                   : sqlite3_exec(db, "BEGIN IMMEDIATE", NULL, NULL, NULL);
+    if (rc == SQLITE_OK) rc = sqlite3_exec(db, "COMMIT", NULL, NULL, NULL);
+    if (rc == SQLITE_OK) return 1;
+    sweep_db_error(rc == SQLITE_READONLY ? NULL : db, rc, o->db_path, o->busy_ms,
+                   "write results", err, errlen);
+    sqlite3_exec(db, "ROLLBACK", NULL, NULL, NULL);
+    return 0;
+}
+
 /* Workers and writer over the pending points; 0, 1 on error, 130 if interrupted. */
 static int compute(sweep_shared *sh, sweep_writer *w, long n_done, char *err, size_t errlen)
 {
@@ -430,7 +465,7 @@ int sweep_run(const sweep_model *m, const sweep_def *d, const sweep_options *o)
     sh.pending = pending;
     if (pending && sh.n_pending == 0) {
         status = 0;                     /* complete: change nothing */
-    } else if (pending) {
+    } else if (pending && can_write(w.db, o, err, sizeof err)) {
         if (sqlite3_prepare_v2(w.db,
                 "INSERT INTO rollover_boundary(sweep, vehicle, coll, cyc, ped, ttc, cause,"
                 " max_roll_deg, max_roll_rate_dps, max_yaw_rate_dps, status, message)"

@@ -1,0 +1,223 @@
+#!/usr/bin/env bash
+# test_sweep.sh: hfdm-sweep's machinery (TAP lines): resume after SIGKILL,
+# independence of --jobs, shards and merge, errors that leave the database as
+# it was, the schema of sql/rollover.sql, the SVG plots.
+#
+# It runs build/tests/hfdm-sweep-double: the tool built against the
+# tests-only analytic double of model/rollover.h (tests/double/), so it is fast
+# and exact and does not wait for the flight model. The double fails the
+# corner point cyc = ped = 150 % and cannot trim above 95 % collective.
+set -u
+B=${HFDM_BUILD:-build}
+SWEEP=$B/tests/hfdm-sweep-double
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+fails=0
+ok() { if [ "$1" = 0 ]; then echo "ok - $2"; else echo "not ok - $2"; fails=$((fails + 1)); fi; }
+check() { local what=$1; shift; if "$@"; then ok 0 "$what"; else ok 1 "$what"; fi; }
+q() { sqlite3 -batch "$1" "$2"; }
+# Rows of rollover_boundary in one database and not in the other, both ways.
+differ() { sqlite3 -batch "$1" "ATTACH '$2' AS o; SELECT (SELECT count(*) FROM (SELECT * FROM rollover_boundary EXCEPT SELECT * FROM o.rollover_boundary)) + (SELECT count(*) FROM (SELECT * FROM o.rollover_boundary EXCEPT SELECT * FROM rollover_boundary))"; }
+sum() { md5sum < "$1"; }
+
+if [ ! -x "$SWEEP" ]; then echo "not ok - $SWEEP is not built"; exit 1; fi
+A=(--vehicle bo105 --taxi-speed 3 --coll 20,40,99 --cyc -150:150:11 --ped -150:150:11 --t-apply 2 --t-end 12)
+N=363
+
+# A clean run: every point, failures recorded, the sweep goes on.
+"$SWEEP" --db "$T/ref.db" "${A[@]}" --jobs 1 2>"$T/err"; rc=$?
+ok $rc "a clean run succeeds"
+check "it is quiet when stderr is not a terminal" test ! -s "$T/err"
+check "it records every grid point" test "$(q "$T/ref.db" "SELECT count(*) FROM rollover_boundary")" = $N
+check "rollover_sweep counts them" test "$(q "$T/ref.db" "SELECT points_done || '/' || points_total FROM rollover_sweep")" = "$N/$N"
+check "a solver failure is recorded as failed" test "$(q "$T/ref.db" "SELECT count(*) FROM rollover_boundary WHERE status = 'failed' AND cyc = 150 AND ped = 150 AND coll < 99 AND ttc IS NULL AND message LIKE '%CVode error%'")" = 2
+check "a trim failure fails its collective's points" test "$(q "$T/ref.db" "SELECT count(*) FROM rollover_boundary WHERE status = 'failed' AND coll = 99 AND message LIKE 'trim failed: %'")" = 121
+check "ok points have results and no message" test "$(q "$T/ref.db" "SELECT count(*) FROM rollover_boundary WHERE status = 'ok' AND ttc > 0 AND cause IS NOT NULL AND max_roll_deg >= 0 AND max_roll_rate_dps >= 0 AND max_yaw_rate_dps >= 0 AND message IS NULL")" = $((N - 123))
+check "runs reaching no limit get the window length and cause 'none'" test "$(q "$T/ref.db" "SELECT count(*) = sum(ttc = 10) AND count(*) > 0 FROM rollover_boundary WHERE cause = 'none'")" = 1
+check "limited runs end inside the window" test "$(q "$T/ref.db" "SELECT max(ttc) < 10 AND count(DISTINCT cause) >= 3 FROM rollover_boundary WHERE cause != 'none'")" = 1
+check "the roll limit reached is the one asked" test "$(q "$T/ref.db" "SELECT count(*) > 0 AND max(abs(max_roll_deg - 30)) < 1e-9 FROM rollover_boundary WHERE cause = 'roll_angle'")" = 1
+check "the database is in WAL mode" test "$(q "$T/ref.db" "PRAGMA journal_mode")" = wal
+
+# The schema is sql/rollover.sql's, column by column.
+sqlite3 "$T/schema.db" < sql/rollover.sql
+cols="SELECT group_concat(t || ':' || name || ':' || type || ':' || \"notnull\" || ':' || pk, ' ') FROM (SELECT 'rollover_sweep' AS t, * FROM pragma_table_xinfo('rollover_sweep') UNION ALL SELECT 'rollover_boundary', * FROM pragma_table_xinfo('rollover_boundary'))"
+check "the tool's schema is sql/rollover.sql's" test "$(q "$T/ref.db" "$cols")" = "$(q "$T/schema.db" "$cols")"
+
+# Results do not depend on --jobs.
+"$SWEEP" --db "$T/j2.db" "${A[@]}" --jobs 2
+check "--jobs 2 gives the same table as --jobs 1" test "$(differ "$T/j2.db" "$T/ref.db")" = 0
+
+# A finished sweep run again changes nothing.
+before=$(sum "$T/j2.db")
+"$SWEEP" --db "$T/j2.db" "${A[@]}" --jobs 2; rc=$?
+ok $rc "running a finished sweep again succeeds"
+check "... and changes nothing" test "$(sum "$T/j2.db")" = "$before"
+
+# Killed with SIGKILL at random moments and started again, it ends with the
+# table of a clean run.
+export HFDM_DOUBLE_SPIN_US=${HFDM_SPIN:-2000}
+partial=0
+exec 3>&2 2>/dev/null      # bash reports each killed job on stderr
+for attempt in $(seq 1 60); do
+    # 30 to 120 ms of life per start, so that most kills land part-way
+    timeout -s KILL "$(printf '0.%03d' $((RANDOM % 90 + 30)))" "$SWEEP" --db "$T/kill.db" \
+        "${A[@]}" --jobs 2 --commit-interval 0.01
+    rc=$?
+    n=$(q "$T/kill.db" "SELECT count(*) FROM rollover_boundary" 2>/dev/null || echo 0)
+    [ "$rc" = 137 ] && [ "$n" -gt 0 ] && [ "$n" -lt $N ] && partial=$((partial + 1))
+    [ "$rc" = 0 ] && break
+done
+exec 2>&3 3>&-
+ok $rc "after $attempt starts (killed $partial times part-way) the sweep completes"
+check "several kills hit a part-done sweep" test "$partial" -ge 2
+check "the resumed table equals a clean run's" test "$(differ "$T/kill.db" "$T/ref.db")" = 0
+check "points_done is right after the kills" test "$(q "$T/kill.db" "SELECT points_done FROM rollover_sweep")" = $N
+
+# SIGINT stops cleanly (status 130) and says how to resume.
+HFDM_DOUBLE_SPIN_US=10000 "$SWEEP" --db "$T/int.db" "${A[@]}" --jobs 2 2>"$T/err" & pid=$!
+sleep 0.3; kill -INT $pid; wait $pid; rc=$?
+check "SIGINT ends with status 130" test $rc = 130
+check "... saying how to resume" grep -q "run the same command again to resume" "$T/err"
+"$SWEEP" --db "$T/int.db" "${A[@]}" --jobs 2
+check "... and the resumed table equals a clean run's" test "$(differ "$T/int.db" "$T/ref.db")" = 0
+unset HFDM_DOUBLE_SPIN_US
+
+# Shards and merge.
+for k in 1 2 3; do "$SWEEP" --db "$T/s$k.db" "${A[@]}" --shard $k/3 --jobs 1; done
+check "a shard holds its share" test "$(q "$T/s2.db" "SELECT count(*) || ' ' || points_total || ' ' || shard FROM rollover_boundary, rollover_sweep")" = "121 121 2/3"
+check "shards are disjoint" test "$(sqlite3 "$T/s1.db" "ATTACH '$T/s2.db' AS o; SELECT count(*) FROM (SELECT coll, cyc, ped FROM rollover_boundary INTERSECT SELECT coll, cyc, ped FROM o.rollover_boundary)")" = 0
+"$SWEEP" merge "$T/m.db" "$T/s1.db" "$T/s2.db" "$T/s3.db"; rc=$?
+ok $rc "merge succeeds"
+check "merged shards equal a single run" test "$(differ "$T/m.db" "$T/ref.db")" = 0
+check "the merged sweep is whole" test "$(q "$T/m.db" "SELECT points_done || ' ' || points_total || ' ' || coalesce(shard, 'whole') FROM rollover_sweep")" = "$N $N whole"
+before=$(sum "$T/m.db")
+"$SWEEP" --db "$T/m.db" "${A[@]}"
+check "the merged database is a finished sweep (a run changes nothing)" test "$(sum "$T/m.db")" = "$before"
+"$SWEEP" merge "$T/m2.db" "$T/s1.db" "$T/s3.db"
+"$SWEEP" --db "$T/m2.db" "${A[@]}"
+check "a run on a partial merge computes the rest" test "$(differ "$T/m2.db" "$T/ref.db")" = 0
+X=(--vehicle bo105 --taxi-speed 4 --coll 20,40,99 --cyc -150:150:11 --ped -150:150:11)
+"$SWEEP" --db "$T/x.db" "${X[@]}" --shard 2/3
+"$SWEEP" merge "$T/m.db" "$T/x.db" 2>"$T/err"; rc=$?
+check "merge refuses a shard of another sweep" test $rc = 1
+check "... saying why" grep -q "sweep 'bo105' has --taxi-speed 3 in $T/m.db but 4 in $T/x.db: refusing to merge different sweeps" "$T/err"
+check "... and leaves the output as it was" test "$(sum "$T/m.db")" = "$before"
+"$SWEEP" merge "$T/new.db" "$T/s1.db" "$T/x.db" 2>/dev/null
+check "a refused merge creates no output" test ! -e "$T/new.db"
+"$SWEEP" merge "$T/new.db" "$T/nonexistent.db" 2>"$T/err"; rc=$?
+check "merge of a missing shard fails clearly" test $rc = 1 -a ! -e "$T/new.db"
+check "... naming it" grep -q "cannot read shard $T/nonexistent.db" "$T/err"
+
+# Configurable limits reach the model in SI: the double's roll-angle hitting
+# time grows with the square root of the limit.
+"$SWEEP" --db "$T/ref.db" --sweep lim20 "${A[@]}" --roll-limit 20
+check "--roll-limit 20 scales the roll-angle hitting times by sqrt(2/3)" test "$(q "$T/ref.db" "SELECT count(*) > 0 AND max(abs(a.ttc / b.ttc - sqrt(2.0 / 3))) < 1e-9 FROM rollover_boundary a JOIN rollover_boundary b USING (coll, cyc, ped) WHERE a.sweep = 'lim20' AND b.sweep = 'bo105' AND a.cause = 'roll_angle' AND b.cause = 'roll_angle'")" = 1
+
+# Bad arguments: status 2, a clear message, the database as it was.
+before=$(sum "$T/ref.db")
+bad() {
+    local want=$1; shift
+    "$SWEEP" "$@" 2>"$T/err"; local rc=$?
+    if [ $rc = 2 ] && grep -qF -- "$want" "$T/err" && [ "$(sum "$T/ref.db")" = "$before" ]; then
+        ok 0 "refused: $want"
+    else
+        ok 1 "refused: $want (status $rc: $(head -c 300 "$T/err"))"
+    fi
+}
+bad "--taxi-speed: 'fast' is not a number" --db "$T/ref.db" "${A[@]}" --taxi-speed fast
+bad "--cyc: '1:0:5': hi must exceed lo" --db "$T/ref.db" "${A[@]}" --cyc 1:0:5
+bad "--ped: '0:1:0': n must be a whole number" --db "$T/ref.db" "${A[@]}" --ped 0:1:0
+bad "--ped: '0:1:2.5': n must be a whole number" --db "$T/ref.db" "${A[@]}" --ped 0:1:2.5
+bad "--coll: values must increase ('20' follows" --db "$T/ref.db" "${A[@]}" --coll 30,20
+bad "--coll: 'x' is not a number" --db "$T/ref.db" "${A[@]}" --coll 20,x
+bad "--t-end must be later than --t-apply" --db "$T/ref.db" "${A[@]}" --t-end 1
+bad "--roll-limit must be in (0, 180) deg" --db "$T/ref.db" "${A[@]}" --roll-limit -5
+bad "--yaw-rate-limit must be positive" --db "$T/ref.db" "${A[@]}" --yaw-rate-limit 0
+bad "--jobs: '0' is not a whole number from 1 to 1024" --db "$T/ref.db" "${A[@]}" --jobs 0
+bad "--shard: '3/2' is not K/N" --db "$T/ref.db" "${A[@]}" --shard 3/2
+bad "--db is required" "${A[@]}"
+bad "--coll is required" --db "$T/ref.db" --vehicle bo105 --taxi-speed 3 --cyc 0 --ped 0
+bad "unrecognized option '--colective'" --db "$T/ref.db" "${A[@]}" --colective 3
+bad "unexpected argument 'extra'" --db "$T/ref.db" "${A[@]}" extra
+bad "unknown vehicle 'nosuch'" --db "$T/ref.db" "${A[@]}" --vehicle nosuch
+"$SWEEP" --db "$T/ref.db" "${A[@]}" --roll-limit 25 2>"$T/err"; rc=$?
+check "other arguments for an existing sweep are refused" test $rc = 1
+check "... saying which" grep -qF "sweep 'bo105' has --roll-limit 30 in $T/ref.db but 25 in this run: refusing to mix results (use --sweep NAME" "$T/err"
+check "... and the database is as it was" test "$(sum "$T/ref.db")" = "$before"
+"$SWEEP" --db "$T/nodb.db" "${A[@]}" --vehicle nosuch 2>/dev/null
+check "a bad argument creates no database" test ! -e "$T/nodb.db"
+sqlite3 "$T/other.db" "CREATE TABLE rollover_boundary(x)"
+before_other=$(sum "$T/other.db")
+"$SWEEP" --db "$T/other.db" "${A[@]}" 2>"$T/err"; rc=$?
+check "a table of another shape is refused" test $rc = 1
+check "... clearly" grep -q "table rollover_boundary exists but has no column sweep" "$T/err"
+check "... and left as it was" test "$(sum "$T/other.db")" = "$before_other"
+
+# A database locked by another connection: a clear error, nothing changed.
+mkfifo "$T/fifo"
+/usr/bin/python3 -c '
+import sqlite3, sys, time
+db = sqlite3.connect(sys.argv[1], isolation_level=None)
+db.execute("BEGIN IMMEDIATE")
+print("locked", flush=True)
+time.sleep(float(sys.argv[2]))
+db.execute("ROLLBACK")' "$T/ref.db" 3 > "$T/fifo" &
+lock_pid=$!
+read -r _ < "$T/fifo"
+"$SWEEP" --db "$T/ref.db" --sweep new "${A[@]}" --busy-timeout 200 2>"$T/err"; rc=$?
+check "a locked database gives status 1" test $rc = 1
+check "... and says it is locked" grep -qF "$T/ref.db is locked by another connection (waited 0.2 s" "$T/err"
+"$SWEEP" --db "$T/ref.db" "${A[@]}" --busy-timeout 200; rc=$?
+check "a finished sweep needs no lock" test $rc = 0
+wait $lock_pid
+check "... and the database is as it was" test "$(sum "$T/ref.db")" = "$before"
+
+# A read-only database: a clear error, nothing changed (a file: URI, since
+# root may write a file without write permission).
+"$SWEEP" --db "file:$T/ref.db?mode=ro" --sweep new "${A[@]}" 2>"$T/err"; rc=$?
+check "a read-only database gives status 1" test $rc = 1
+check "... and says it is not writable" grep -qF "is not writable" "$T/err"
+check "... and is as it was" test "$(sum "$T/ref.db")" = "$before"
+if [ "$(id -u)" != 0 ]; then
+    cp "$T/ref.db" "$T/ro.db"; chmod 444 "$T/ro.db"
+    "$SWEEP" --db "$T/ro.db" --sweep new "${A[@]}" 2>"$T/err"; rc=$?
+    check "a file without write permission gives status 1" test $rc = 1
+fi
+
+# --help documents every option.
+"$SWEEP" --help > "$T/help"; rc=$?
+ok $rc "--help succeeds"
+missing=""
+for o in db vehicle sweep taxi-speed coll cyc ped t-apply t-end roll-limit roll-rate-limit \
+         yaw-rate-limit slide-limit jobs shard busy-timeout batch commit-interval quiet help \
+         levels roll-levels out; do
+    grep -q -- "--$o\b" "$T/help" || missing+=" --$o"
+done
+check "--help documents every option${missing:+ (missing:$missing)}" test -z "$missing"
+grep -q "merge OUT.db SHARD.db" "$T/help"; ok $? "--help documents merge"
+
+# The progress bar appears on a terminal only.
+script -qec "$SWEEP --db $T/tty.db ${A[*]} --jobs 2" /dev/null > "$T/tty" 2>&1
+check "on a terminal a progress bar shows points, rate and time" grep -qE "$N/$N +100.0% \[#+\] [0-9.]+ runs/s" "$T/tty"
+
+# Plots: one SVG of ttc and one of maximum roll per collective, with contours.
+"$SWEEP" plot --db "$T/ref.db" --vehicle bo105 --out "$T/plots" --levels 5,8; rc=$?
+ok $rc "plot succeeds"
+check "plot writes two maps per collective" test "$(ls "$T/plots" | grep -c '^bo105_coll.*\.svg$')" = 6
+svg=$T/plots/bo105_coll20_ttc.svg
+check "the ttc map is SVG" grep -q '<svg xmlns="http://www.w3.org/2000/svg"' "$svg"
+check "... with contour lines at the levels" test "$(grep -c 'class="contour"' "$svg")" = 2
+check "... with axes and units" grep -q 'lateral cyclic \[%\]' "$svg"
+check "... and a colour scale" grep -q 'ttc \[s\]' "$svg"
+check "the roll map marks the limit" grep -q 'max roll angle \[deg\]' "$T/plots/bo105_coll20_max_roll.svg"
+if command -v xmllint >/dev/null; then
+    xmllint --noout "$T"/plots/*.svg; ok $? "the SVG files are well-formed XML"
+else
+    /usr/bin/python3 -c 'import sys, xml.dom.minidom as m; [m.parse(f) for f in sys.argv[1:]]' "$T"/plots/*.svg
+    ok $? "the SVG files are well-formed XML"
+fi
+"$SWEEP" plot --db "$T/ref.db" --vehicle nosuch --out "$T/plots2" 2>"$T/err"; rc=$?
+check "plot of an unknown vehicle fails clearly" test $rc = 1
+check "... naming it" grep -q "no sweep of vehicle or sweep 'nosuch'" "$T/err"
+
+exit $((fails > 0))
