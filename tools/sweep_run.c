@@ -75,7 +75,8 @@ static void fail_result(rollover_result *r, const char *fmt, const char *why)
     memset(r, 0, sizeof *r);
     r->status = ROLLOVER_SOLVER_FAILED;
     r->ttc = r->max_roll = r->max_roll_rate = r->max_yaw_rate = NAN;
-    snprintf(r->message, sizeof r->message, fmt, why);
+    if (snprintf(r->message, sizeof r->message, fmt, why) >= (int)sizeof r->message)
+        memcpy(r->message + sizeof r->message - 4, "...", 4);    /* cut, and says so */
 }
 
 /* One grid point on the worker's case, re-trimming when the collective changes. */

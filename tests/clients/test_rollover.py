@@ -6,6 +6,7 @@ to one file, in rollback-journal and in WAL mode.
 """
 import os
 import sqlite3
+import sys
 import tempfile
 
 EXT = os.environ.get("HFDM_EXT", "build/hfdm")
@@ -64,4 +65,7 @@ def run(mode):
 
 run("delete")
 run("wal")
-raise SystemExit(1 if failures else 0)
+sys.stdout.flush()
+# _exit skips the leak check of an ASan build (HFDM_SAN=1), which would report
+# the interpreter's own allocations; the extension's are checked by tests/sql.
+os._exit(1 if failures else 0)
