@@ -24,40 +24,37 @@
 ** ../../lut/vehicles for build/ and build/san/) and in ./lut/vehicles. */
 static void *load_vehicle(const char *name, char *err, size_t errlen)
 {
+    char exe[PATH_MAX] = "", path[PATH_MAX] = "";
+    size_t len = strlen(name);
+    if (strchr(name, '/') || (len > 4 && strcmp(name + len - 4, ".txt") == 0)) {
+        snprintf(path, sizeof path, "%s", name);
+    } else {
+        ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
+        exe[n > 0 ? n : 0] = 0;
+        char *slash = strrchr(exe, '/');
+        if (slash) *slash = 0;
+        const char *lut = getenv("HFDM_LUT");
+        const char *dirs[4][2] = {{lut ? lut : "", ""}, {exe, "/../lut"}, {exe, "/../../lut"},
+                                  {"lut", ""}};
+        for (int d = 0; d < 4 && !path[0]; d++) {
+            if (!dirs[d][0][0]) continue;
+            int w = snprintf(path, sizeof path, "%s%s/vehicles/%s.txt", dirs[d][0], dirs[d][1],
+                             name);
+            if (w < 0 || (size_t)w >= sizeof path || access(path, R_OK) != 0) path[0] = 0;
+        }
+        if (!path[0]) {
+            snprintf(err, errlen, "unknown vehicle '%s': no %s.txt in $HFDM_LUT/vehicles, in "
+                     "lut/vehicles next to the tool or in ./lut/vehicles (or give a path)",
+                     name, name);
+            return NULL;
+        }
+    }
     struct vehicle *v = malloc(sizeof *v);
     if (!v) {
         snprintf(err, errlen, "out of memory");
         return NULL;
     }
-    size_t len = strlen(name);
-    if (strchr(name, '/') || (len > 4 && strcmp(name + len - 4, ".txt") == 0)) {
-        if (vehicle_load(v, name, err, errlen) == 0) return v;
-        free(v);
-        return NULL;
-    }
-    char exe[PATH_MAX] = "", dirs[4][PATH_MAX + 32];
-    ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
-    if (n > 0) {
-        exe[n] = 0;
-        char *slash = strrchr(exe, '/');
-        if (slash) *slash = 0;
-    }
-    const char *lut = getenv("HFDM_LUT");
-    snprintf(dirs[0], sizeof dirs[0], "%s", lut ? lut : "");
-    snprintf(dirs[1], sizeof dirs[1], "%s/../lut", exe);
-    snprintf(dirs[2], sizeof dirs[2], "%s/../../lut", exe);
-    snprintf(dirs[3], sizeof dirs[3], "lut");
-    for (int d = 0; d < 4; d++) {
-        char path[sizeof dirs[0] + 160];
-        if (!dirs[d][0] || (d == 1 && n <= 0) || (d == 2 && n <= 0)) continue;
-        snprintf(path, sizeof path, "%s/vehicles/%s.txt", dirs[d], name);
-        if (access(path, R_OK) != 0) continue;
-        if (vehicle_load(v, path, err, errlen) == 0) return v;
-        free(v);
-        return NULL;
-    }
-    snprintf(err, errlen, "unknown vehicle '%s': no %s.txt in $HFDM_LUT/vehicles, lut/vehicles "
-             "next to the tool or ./lut/vehicles (or give a path)", name, name);
+    if (vehicle_load(v, path, err, errlen) == 0) return v;
     free(v);
     return NULL;
 }
