@@ -6,7 +6,9 @@
 ** 1. Per row, rollover_ttc(cyc, ped, coll) against the plain scan
 **    SELECT count(*) FROM t WHERE cyc + ped + coll < 0 over the same rows,
 **    for a 41 x 41 x 3 and a 201 x 201 x 11 grid (target: within 1.5x of
-**    the scan, and the two grids within 10 % of each other).
+**    the scan, and the two grids within 10 % of each other), with rows
+**    spread at random over the grid and along a flight-like track. CPU
+**    time, best of REPEAT interleaved runs.
 ** 2. Sweep throughput in runs/s with --jobs 1 and 2, and the scaling: with
 **    BUILD/hfdm-sweep if it has the flight model, else with the tests-only
 **    analytic double (build/tests/hfdm-sweep-double) made CPU-bound by
@@ -20,7 +22,7 @@
 #include <unistd.h>
 
 #define ROWS 1000000
-#define REPEAT 5
+#define REPEAT 7
 
 static double now_s(void)
 {
@@ -38,27 +40,37 @@ static void exec_or_die(sqlite3 *db, const char *sql)
     }
 }
 
-/* Best time of REPEAT runs of a one-value query [s]. */
-static double best_time(sqlite3 *db, const char *sql, long long *result)
+/* CPU time of one run of a one-value query [s] (CPU, not wall time: the
+** machine is shared). */
+static double run_time(sqlite3 *db, const char *sql, long long *result)
 {
-    double best = 1e30;
-    for (int r = 0; r < REPEAT; r++) {
-        sqlite3_stmt *st;
-        if (sqlite3_prepare_v2(db, sql, -1, &st, NULL) != SQLITE_OK) {
-            fprintf(stderr, "bench_rollover: %s\n", sqlite3_errmsg(db));
-            exit(1);
-        }
-        double t0 = now_s();
-        if (sqlite3_step(st) != SQLITE_ROW) {
-            fprintf(stderr, "bench_rollover: %s\n", sqlite3_errmsg(db));
-            exit(1);
-        }
-        double t = now_s() - t0;
-        *result = sqlite3_column_int64(st, 0);
-        sqlite3_finalize(st);
-        if (t < best) best = t;
+    sqlite3_stmt *st;
+    if (sqlite3_prepare_v2(db, sql, -1, &st, NULL) != SQLITE_OK) {
+        fprintf(stderr, "bench_rollover: %s\n", sqlite3_errmsg(db));
+        exit(1);
     }
-    return best;
+    struct timespec a, b;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &a);
+    if (sqlite3_step(st) != SQLITE_ROW) {
+        fprintf(stderr, "bench_rollover: %s\n", sqlite3_errmsg(db));
+        exit(1);
+    }
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &b);
+    *result = sqlite3_column_int64(st, 0);
+    sqlite3_finalize(st);
+    return (b.tv_sec - a.tv_sec) + (b.tv_nsec - a.tv_nsec) * 1e-9;
+}
+
+/* The best of REPEAT interleaved runs of each query [s]. */
+static void best_times(sqlite3 *db, const char *const *sql, int n, double *best)
+{
+    long long result;
+    for (int q = 0; q < n; q++) best[q] = 1e30;
+    for (int r = 0; r < REPEAT; r++)
+        for (int q = 0; q < n; q++) {
+            double t = run_time(db, sql[q], &result);
+            if (t < best[q]) best[q] = t;
+        }
 }
 
 /* A database with one boundary of nc x n x n points and ROWS query rows. */
@@ -90,40 +102,61 @@ static sqlite3 *make_db(const char *ext, int n, int nc)
              nc - 1, n - 1, nc > 1 ? nc - 1 : 1, n - 1, n - 1, n - 1, n - 1, n - 1, n - 1);
     exec_or_die(db, sql);
     exec_or_die(db, "CREATE TABLE t(cyc REAL, ped REAL, coll REAL)");
-    snprintf(sql, sizeof sql,
-             "WITH RECURSIVE r(x) AS (SELECT 0 UNION ALL SELECT x + 1 FROM r WHERE x < %d)"
-             " INSERT INTO t SELECT (abs(random()) %% 3000000) / 10000.0 - 150,"
-             " (abs(random()) %% 3000000) / 10000.0 - 150,"
-             " 20 + (abs(random()) %% 200000) / 10000.0 FROM r", ROWS - 1);
-    exec_or_die(db, sql);
     return db;
+}
+
+/* Query rows: "random" spreads them uniformly over the grid (every look-up a
+** cache miss on a large grid); "track" is a random walk of the controls, as
+** samples of flight data are. */
+static void fill_rows(sqlite3 *db, int track)
+{
+    char sql[1024];
+    exec_or_die(db, "DELETE FROM t");
+    if (!track)
+        snprintf(sql, sizeof sql,
+                 "WITH RECURSIVE r(x) AS (SELECT 0 UNION ALL SELECT x + 1 FROM r WHERE x < %d)"
+                 " INSERT INTO t SELECT (abs(random()) %% 3000000) / 10000.0 - 150,"
+                 " (abs(random()) %% 3000000) / 10000.0 - 150,"
+                 " 20 + (abs(random()) %% 200000) / 10000.0 FROM r", ROWS - 1);
+    else
+        snprintf(sql, sizeof sql,
+                 "WITH RECURSIVE r(x, c, p, k) AS (SELECT 0, 0.0, 0.0, 30.0 UNION ALL"
+                 " SELECT x + 1, max(-150, min(150, c + (abs(random()) %% 2001 - 1000) / 1000.0)),"
+                 " max(-150, min(150, p + (abs(random()) %% 2001 - 1000) / 1000.0)),"
+                 " max(20, min(40, k + (abs(random()) %% 2001 - 1000) / 10000.0))"
+                 " FROM r WHERE x < %d) INSERT INTO t SELECT c, p, k FROM r", ROWS - 1);
+    exec_or_die(db, sql);
 }
 
 static void lookup_bench(const char *ext)
 {
     static const int sizes[2][2] = {{41, 3}, {201, 11}};
-    double ratio[2];
+    static const char *const queries[] = {
+        "SELECT count(*) FROM t WHERE cyc + ped + coll < 0",
+        "SELECT count(*) FROM t WHERE rollover_ttc(cyc, ped, coll) < 5",
+        "SELECT count(*) FROM t WHERE rollover_ttc(cyc, ped, coll, 'b') < 5",
+    };
+    static const char *const kinds[2] = {"random points", "flight-like track"};
+    double ratio[2][2];
     for (int s = 0; s < 2; s++) {
         sqlite3 *db = make_db(ext, sizes[s][0], sizes[s][1]);
-        long long n0, n1;
-        double warm = best_time(db, "SELECT count(*) FROM t WHERE rollover_ttc(cyc, ped, coll) < 5",
-                                &n1);
-        (void)warm;
-        double base = best_time(db, "SELECT count(*) FROM t WHERE cyc + ped + coll < 0", &n0);
-        double ttc = best_time(db, "SELECT count(*) FROM t WHERE rollover_ttc(cyc, ped, coll) < 5",
-                               &n1);
-        double named = best_time(db, "SELECT count(*) FROM t WHERE"
-                                 " rollover_ttc(cyc, ped, coll, 'b') < 5", &n1);
-        ratio[s] = ttc / base;
-        printf("grid %dx%dx%d (%d points): scan %.1f ns/row, rollover_ttc %.1f ns/row "
-               "(ratio %.2f), with vehicle argument %.1f ns/row (ratio %.2f)\n",
-               sizes[s][0], sizes[s][0], sizes[s][1], sizes[s][0] * sizes[s][0] * sizes[s][1],
-               base / ROWS * 1e9, ttc / ROWS * 1e9, ttc / base, named / ROWS * 1e9,
-               named / base);
+        for (int track = 0; track < 2; track++) {
+            double best[3];
+            fill_rows(db, track);
+            best_times(db, queries, 3, best);
+            ratio[s][track] = best[1] / best[0];
+            printf("grid %dx%dx%d, %s: scan %.1f ns/row, rollover_ttc %.1f ns/row (ratio %.2f),"
+                   " with the vehicle named %.1f ns/row (ratio %.2f)\n",
+                   sizes[s][0], sizes[s][0], sizes[s][1], kinds[track], best[0] / ROWS * 1e9,
+                   best[1] / ROWS * 1e9, best[1] / best[0], best[2] / ROWS * 1e9,
+                   best[2] / best[0]);
+        }
         sqlite3_close(db);
     }
-    printf("ratio rollover_ttc / scan: %.2f (41x41x3), %.2f (201x201x11); "
-           "large / small grid %.2f\n", ratio[0], ratio[1], ratio[1] / ratio[0]);
+    for (int track = 0; track < 2; track++)
+        printf("ratio rollover_ttc / scan, %s: %.2f (41x41x3), %.2f (201x201x11); "
+               "large / small grid %.2f\n", kinds[track], ratio[0][track], ratio[1][track],
+               ratio[1][track] / ratio[0][track]);
 }
 
 /* Runs one sweep from scratch; runs per second. */
