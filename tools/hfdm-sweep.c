@@ -61,9 +61,26 @@ static void *load_vehicle(const char *name, char *err, size_t errlen)
 
 static void free_vehicle(void *v) { free(v); }
 
+/* The FNV-1a checksum of the vehicle's file (not of the airfoil tables it names). */
+static void describe_vehicle(const void *vehicle, char *buf, size_t n)
+{
+    const struct vehicle *v = vehicle;
+    FILE *f = fopen(v->path, "rb");
+    unsigned long long h = 14695981039346656037ull;
+    int c;
+    if (!f) {
+        snprintf(buf, n, "vehicle file %s", v->path);
+        return;
+    }
+    while ((c = getc(f)) != EOF) h = (h ^ (unsigned char)c) * 1099511628211ull;
+    fclose(f);
+    const char *base = strrchr(v->path, '/');
+    snprintf(buf, n, "%s fnv1a %016llx", base ? base + 1 : v->path, h);
+}
+
 static const sweep_model flight_model = {
     "hfdm flight model (model/rollover.c)",
-    load_vehicle, free_vehicle,
+    load_vehicle, free_vehicle, describe_vehicle,
     rollover_case_new, rollover_run, rollover_case_free,
     rollover_cause_name, rollover_default_limits,
 };

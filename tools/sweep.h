@@ -25,6 +25,9 @@ typedef struct {
     const char *version;   /* recorded in rollover_sweep; a resume must match it */
     void *(*vehicle_load)(const char *name, char *err, size_t errlen);
     void (*vehicle_free)(void *vehicle);
+    /* What identifies the loaded vehicle's data (a checksum of its file), added
+    ** to the model version so that a resume after the data changed is refused. */
+    void (*vehicle_describe)(const void *vehicle, char *buf, size_t n);
     rollover_case *(*case_new)(const struct vehicle *v, const rollover_setup *s,
                                char *err, size_t errlen);
     int (*run)(rollover_case *c, double cyc, double ped, rollover_result *out);
@@ -51,7 +54,7 @@ typedef struct {
     double roll_limit_deg, roll_rate_limit_dps, yaw_rate_limit_dps, slide_limit_mps;
     sweep_axis coll, cyc, ped;
     int shard_k, shard_n;  /* 1..N of N; 0 and 0 for the whole grid */
-    char model_version[128];
+    char model_version[256];
 } sweep_def;
 
 /* sweep_grid.c */
@@ -94,7 +97,7 @@ typedef struct {
     double commit_s;       /* a transaction at least this often [s] */
     int progress;          /* draw the progress bar */
 } sweep_options;
-int sweep_run(const sweep_model *m, const sweep_def *d, const sweep_options *o);
+int sweep_run(const sweep_model *m, sweep_def *d, const sweep_options *o);
 
 /* sweep_merge.c, sweep_plot.c, sweep_main.c */
 int sweep_merge(int argc, char **argv, int busy_ms);

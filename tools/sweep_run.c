@@ -445,7 +445,7 @@ static int compute(sweep_shared *sh, sweep_writer *w, long n_done, char *err, si
     return status;
 }
 
-int sweep_run(const sweep_model *m, const sweep_def *d, const sweep_options *o)
+int sweep_run(const sweep_model *m, sweep_def *d, const sweep_options *o)
 {
     char err[600] = "";
     sweep_shared sh;
@@ -459,6 +459,10 @@ int sweep_run(const sweep_model *m, const sweep_def *d, const sweep_options *o)
         return 2;
     }
     sh.vehicle = vehicle;
+    char desc[128] = "";
+    m->vehicle_describe(vehicle, desc, sizeof desc);
+    size_t used = strlen(d->model_version);
+    if (desc[0]) snprintf(d->model_version + used, sizeof d->model_version - used, "; %s", desc);
     long n_done = 0, *pending = NULL;
     int status = 1;
     if (prepare_db(&w.db, d, o, err, sizeof err) == 0)

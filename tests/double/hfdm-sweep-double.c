@@ -50,6 +50,11 @@ static void *double_vehicle_load(const char *name, char *err, size_t errlen)
 
 static void double_vehicle_free(void *v) { free(v); }
 
+static void double_vehicle_describe(const void *v, char *buf, size_t n)
+{
+    snprintf(buf, n, "vehicle %s of the double", ((const struct vehicle *)v)->name);
+}
+
 static void double_default_limits(rollover_limits *lim)
 {
     lim->roll_angle = 30 * DEG;
@@ -133,7 +138,7 @@ int main(int argc, char **argv)
 {
     static const sweep_model double_model = {
         "test double 1 (tests/double/hfdm-sweep-double.c)",
-        double_vehicle_load, double_vehicle_free,
+        double_vehicle_load, double_vehicle_free, double_vehicle_describe,
         double_case_new, double_run, double_case_free,
         double_cause_name, double_default_limits,
     };
