@@ -13,6 +13,8 @@
 **    BUILD/hfdm-sweep if it has the flight model, else with the tests-only
 **    analytic double (build/tests/hfdm-sweep-double) made CPU-bound by
 **    HFDM_DOUBLE_SPIN_US (labelled as such: that measures the machinery).
+**    The machine is shared: the scaling is only as good as the second core
+**    is free.
 */
 #include <sqlite3.h>
 #include <stdio.h>
@@ -159,23 +161,33 @@ static void lookup_bench(const char *ext)
                ratio[1][track] / ratio[0][track]);
 }
 
-/* Runs one sweep from scratch; runs per second. */
-static double sweep_rate(const char *tool, const char *env, int jobs, int points)
+/* Runs one sweep from scratch; runs per second, and the failed points. */
+static double sweep_rate(const char *tool, const char *env, int jobs, int points, long *failed)
 {
     char cmd[2048];
     const char *db = "/tmp/bench_rollover_sweep.db";
+    /* At rest (taxi speed 0) and 30 % collective, where the model trims. */
     snprintf(cmd, sizeof cmd, "rm -f %s %s-wal %s-shm; %s %s --db %s --vehicle bo105 "
-             "--taxi-speed 3 --coll 30 --cyc -150:150:%d --ped -150:150:%d --jobs %d --quiet",
+             "--taxi-speed 0 --coll 30 --cyc -150:150:%d --ped -150:150:%d --jobs %d --quiet",
              db, db, db, env, tool, db, points, points, jobs);
     double t0 = now_s();
     int rc = system(cmd);
     double t = now_s() - t0;
-    if (rc != 0) {
-        fprintf(stderr, "bench_rollover: sweep failed: %s\n", cmd);
+    sqlite3 *h;
+    *failed = -1;
+    if (sqlite3_open(db, &h) == SQLITE_OK) {
+        sqlite3_stmt *st;
+        if (sqlite3_prepare_v2(h, "SELECT count(*) FROM rollover_boundary WHERE status = 'failed'",
+                               -1, &st, NULL) == SQLITE_OK && sqlite3_step(st) == SQLITE_ROW)
+            *failed = sqlite3_column_int64(st, 0);
+        sqlite3_finalize(st);
+    }
+    sqlite3_close(h);
+    snprintf(cmd, sizeof cmd, "rm -f %s %s-wal %s-shm", db, db, db);
+    if (rc != 0 || system(cmd) != 0) {
+        fprintf(stderr, "bench_rollover: sweep failed (status %d)\n", rc);
         return 0;
     }
-    snprintf(cmd, sizeof cmd, "rm -f %s %s-wal %s-shm", db, db, db);
-    if (system(cmd)) {}
     return points * points / t;
 }
 
@@ -190,11 +202,12 @@ static void sweep_bench(const char *build)
     int have_model = access(real, X_OK) == 0 && system(probe) == 0;
     const char *tool = have_model ? real : dbl;
     const char *env = have_model ? "" : "HFDM_DOUBLE_SPIN_US=2000";
-    int points = have_model ? 5 : 21;
-    double r1 = sweep_rate(tool, env, 1, points), r2 = sweep_rate(tool, env, 2, points);
-    printf("sweep (%s, %d points): %.1f runs/s with 1 job, %.1f with 2: scaling %.2f\n",
-           have_model ? "flight model" : "tests-only double, 2 ms of CPU per run",
-           points * points, r1, r2, r1 > 0 ? r2 / r1 : 0);
+    int points = have_model ? 9 : 21;
+    long f1, f2;
+    double r1 = sweep_rate(tool, env, 1, points, &f1), r2 = sweep_rate(tool, env, 2, points, &f2);
+    printf("sweep (%s, %d points, %ld failed): %.1f runs/s with 1 job, %.1f with 2: "
+           "scaling %.2f\n", have_model ? "flight model" : "tests-only double, 2 ms of CPU per run",
+           points * points, f1, r1, r2, r1 > 0 ? r2 / r1 : 0);
 }
 
 int main(int argc, char **argv)
