@@ -28,6 +28,7 @@ TOOL_SRC   = $(wildcard tools/hfdm-*.c)
 TOOL_LIB   = $(filter-out tools/hfdm-% tools/gen_%,$(wildcard tools/*.c))
 UNIT_SRC   = $(wildcard tests/unit/test_*.c)
 BENCH_SRC  = $(wildcard tests/bench/bench_*.c)
+DOUBLE_SRC = $(wildcard tests/double/hfdm-*.c)
 
 GEN        = $(B)/gen/vrs_table.c
 MODEL_OBJ  = $(MODEL_SRC:%.c=$(B)/obj/%.o) $(if $(wildcard tools/gen_vrs_table.c),$(B)/obj/gen/vrs_table.o)
@@ -36,9 +37,10 @@ TOOL_OBJ   = $(TOOL_LIB:%.c=$(B)/obj/%.o)
 TOOLS      = $(TOOL_SRC:tools/%.c=$(B)/%)
 UNITS      = $(UNIT_SRC:tests/unit/%.c=$(B)/tests/%)
 BENCHES    = $(BENCH_SRC:tests/bench/%.c=$(B)/bench/%)
+DOUBLES    = $(DOUBLE_SRC:tests/double/%.c=$(B)/tests/%)
 
-.PHONY: all test test-plain test-san bench demo deps clean
-all: $(B)/hfdm.so $(TOOLS) $(UNITS)
+.PHONY: all test bench demo deps deps-check node-deps clean
+all: $(B)/hfdm.so $(TOOLS) $(UNITS) $(DOUBLES)
 
 $(B)/obj/%.o: %.c
 	@mkdir -p $(@D)
@@ -61,12 +63,24 @@ $(B)/obj/gen/vrs_table.o: $(GEN)
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -c $< -o $@
 
+# Tools embed the SQL they run: sql/X.sql becomes the bytes in $(B)/gen/X_sql.h.
+$(B)/gen/%_sql.h: sql/%.sql
+	@mkdir -p $(@D)
+	{ od -An -v -tx1 $< | sed 's/ \([0-9a-f][0-9a-f]\)/0x\1,/g'; echo 0x00; } > $@.tmp && mv $@.tmp $@
+
+$(B)/hfdm-import: $(B)/gen/schema_sql.h
+
 $(B)/hfdm.so: $(EXT_OBJ) $(B)/libhfdm_model.a
 	$(CC) $(ALL_CFLAGS) -shared $(EXT_OBJ) $(B)/libhfdm_model.a -o $@ $(LIBS)
 
 $(B)/hfdm-%: tools/hfdm-%.c $(TOOL_OBJ) $(B)/libhfdm_model.a
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) -Itools $< $(TOOL_OBJ) $(B)/libhfdm_model.a -o $@ -lsqlite3 $(SUNDIALS) $(LIBS) -lpthread
+	$(CC) $(ALL_CFLAGS) -Itools -I$(B)/gen $< $(TOOL_OBJ) $(B)/libhfdm_model.a -o $@ -lsqlite3 $(SUNDIALS) $(LIBS) -lpthread
+
+# A tool built against a tests-only double of a model interface (tests/double/).
+$(B)/tests/hfdm-%: tests/double/hfdm-%.c $(TOOL_OBJ) $(wildcard tools/*.h) $(wildcard model/*.h)
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -Itools $< $(TOOL_OBJ) -o $@ -lsqlite3 $(LIBS) -lpthread
 
 $(B)/tests/%: tests/unit/%.c tests/unit/check.h $(B)/libhfdm_model.a
 	@mkdir -p $(@D)
@@ -76,17 +90,13 @@ $(B)/bench/%: tests/bench/%.c $(B)/libhfdm_model.a
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) $< $(B)/libhfdm_model.a -o $@ -lsqlite3 $(SUNDIALS) $(LIBS)
 
-# Tests run twice: a plain -O2 build, then an ASan+UBSan build in build/san.
-test: deps-check
-	$(MAKE) test-plain
-	$(MAKE) test-san
+# Tests run on two builds: a plain -O2 one and an ASan+UBSan one (gcc) in
+# build/san; tests/run prints one total over both.
+SAN_FLAGS = -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
 
-test-plain: all
-	tests/run $(B)
-
-test-san:
-	$(MAKE) B=build/san OPT=-O1 SAN="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all" all
-	HFDM_SAN=1 tests/run build/san
+test: deps-check node-deps all
+	@$(MAKE) --no-print-directory B=build/san CC=gcc OPT=-O1 SAN="$(SAN_FLAGS)" all
+	@tests/run $(B) build/san
 
 bench: all $(BENCHES)
 	tests/bench/run $(B)
@@ -100,7 +110,12 @@ deps:
 deps-check:
 	@.ci/deps --check
 
+# The Node client test's better-sqlite3 (npm ci in tests/clients, once).
+node-deps:
+	@.ci/deps --node
+
 clean:
 	rm -rf build
 
 -include $(shell find $(B)/obj -name '*.d' 2>/dev/null)
+.SECONDARY:

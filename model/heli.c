@@ -81,9 +81,7 @@ void heli_rhs(const heli *h, double t, const double *y, double *dy, heli_out *ou
     double dcm[3][3];
     euler_dcm(y[RB_PHI], y[RB_THETA], y[RB_PSI], dcm);
 
-    isa_state air;
-    isa_at(-y[RB_Z], h->env.temp_offset, &air);
-    o->rho = air.density;
+    o->rho = isa_density_dev(-y[RB_Z], h->env.temp_offset);
     double wind_b[3], g_e[3] = { 0, 0, h->env.g }, g_b[3];
     mat_vec(dcm, h->env.wind_e, wind_b);
     mat_vec(dcm, g_e, g_b);
@@ -101,7 +99,7 @@ void heli_rhs(const heli *h, double t, const double *y, double *dy, heli_out *ou
     memcpy(in.vel_b, o->vel_air_b, sizeof in.vel_b);
     memcpy(in.omega_b, y + RB_P, sizeof in.omega_b);
     memcpy(in.g_b, g_b, sizeof in.g_b);
-    in.rho = air.density;
+    in.rho = o->rho;
     in.nu = y[HELI_NU_MAIN];
     in.azimuth = az;
     in.omega = om;
@@ -117,18 +115,18 @@ void heli_rhs(const heli *h, double t, const double *y, double *dy, heli_out *ou
     in.theta1c = in.theta1s = 0;
     rotor_eval(&v->tail, &in, NULL, NULL, &o->tail);
 
-    inflow_eval(&v->inflow_main, o->main.thrust, air.density, v->main.radius, om,
+    inflow_eval(&v->inflow_main, o->main.thrust, o->rho, v->main.radius, om,
                 o->main.vel_h, &o->inflow_main);
-    inflow_eval(&v->inflow_tail, o->tail.thrust, air.density, v->tail.radius,
+    inflow_eval(&v->inflow_tail, o->tail.thrust, o->rho, v->tail.radius,
                 in.omega, o->tail.vel_h, &o->inflow_tail);
     dy[HELI_NU_MAIN] = (o->inflow_main.nu_ss - y[HELI_NU_MAIN]) / o->inflow_main.tau;
     dy[HELI_NU_TAIL] = (o->inflow_tail.nu_ss - y[HELI_NU_TAIL]) / o->inflow_tail.tau;
 
     /* Empennage and fuselage. */
     for (int i = 0; i < 3; i++) o->aero_force_b[i] = o->aero_moment_b[i] = 0;
-    surface_loads(&v->htail, air.density, o->vel_air_b, y + RB_P, o->aero_force_b, o->aero_moment_b);
-    surface_loads(&v->fin, air.density, o->vel_air_b, y + RB_P, o->aero_force_b, o->aero_moment_b);
-    fuselage_loads(&v->fuselage, air.density, o->vel_air_b, o->aero_force_b);
+    surface_loads(&v->htail, o->rho, o->vel_air_b, y + RB_P, o->aero_force_b, o->aero_moment_b);
+    surface_loads(&v->fin, o->rho, o->vel_air_b, y + RB_P, o->aero_force_b, o->aero_moment_b);
+    fuselage_loads(&v->fuselage, o->rho, o->vel_air_b, o->aero_force_b);
 
     /* Landing gear. */
     for (int i = 0; i < 3; i++) o->gear_force_b[i] = o->gear_moment_b[i] = 0;
@@ -160,7 +158,6 @@ void heli_state_rest(const heli *h, const double pos_e[3], double phi, double th
     memcpy(y + RB_X, pos_e, 3 * sizeof pos_e[0]);
     y[RB_PHI] = phi; y[RB_THETA] = theta; y[RB_PSI] = psi;
     double area = M_PI * v->main.radius * v->main.radius;
-    isa_state air;
-    isa_at(-pos_e[2], h->env.temp_offset, &air);
-    y[HELI_NU_MAIN] = sqrt(v->mass * h->env.g / (2 * air.density * area));
+    double rho = isa_density_dev(-pos_e[2], h->env.temp_offset);
+    y[HELI_NU_MAIN] = sqrt(v->mass * h->env.g / (2 * rho * area));
 }

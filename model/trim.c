@@ -171,7 +171,6 @@ static int setup(trim_ctx *c, double *guess, char *err, size_t errlen)
     const struct vehicle *v = h->veh;
     const trim_setup *s = c->s;
     double pos[3] = { 0, 0, 0 }, rho;
-    isa_state air;
     c->nvar = c->nres = 0;
     if (s->kind == TRIM_HOVER) {
         pos[2] = -(h->env.ground_elevation + s->height);
@@ -185,8 +184,7 @@ static int setup(trim_ctx *c, double *guess, char *err, size_t errlen)
         return -1;
     }
     heli_state_rest(h, pos, 0, 0, s->heading, c->base);
-    isa_at(-pos[2], h->env.temp_offset, &air);
-    rho = air.density;
+    rho = isa_density_dev(-pos[2], h->env.temp_offset);
 
     /* Blade element estimate of the hover collective (uniform inflow). */
     double area = M_PI * v->main.radius * v->main.radius, tip = v->main.omega * v->main.radius;

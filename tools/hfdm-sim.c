@@ -198,8 +198,6 @@ static void record(const heli *h, const options *o, double t, const double *y, d
     heli_rhs(h, t, y, dy, &out);
     euler_dcm(y[RB_PHI], y[RB_THETA], y[RB_PSI], m);
     for (int i = 0; i < 3; i++) ve[i] = m[0][i] * y[RB_U] + m[1][i] * y[RB_V] + m[2][i] * y[RB_W];
-    isa_state air;
-    isa_at(-y[RB_Z], h->env.temp_offset, &air);
     double normal = 0;
     for (int g = 0; g < v->ngear; g++) normal += out.contact[g].normal;
     double lat0 = o->ref[0] * DEG;
@@ -207,7 +205,7 @@ static void record(const heli *h, const options *o, double t, const double *y, d
     *r++ = t;
     *r++ = o->ref[0] + y[RB_X] / EARTH_RADIUS / DEG;
     *r++ = o->ref[1] + y[RB_Y] / (EARTH_RADIUS * cos(lat0)) / DEG;
-    *r++ = isa_pressure_altitude(air.pressure) / FT;
+    *r++ = -y[RB_Z] / FT;   /* the standard column: altitude is pressure altitude */
     *r++ = (-y[RB_Z] - h->env.ground_elevation - gear_rest) / FT;
     *r++ = sqrt(out.vel_air_b[0] * out.vel_air_b[0] + out.vel_air_b[1] * out.vel_air_b[1]
                 + out.vel_air_b[2] * out.vel_air_b[2]) / KT;
