@@ -12,6 +12,7 @@
 #include "sim.h"
 #include "trim.h"
 #include "vehicle.h"
+#include "vrs.h"
 
 #include <math.h>
 #include <sqlite3.h>
@@ -76,7 +77,9 @@ static const char *const usage =
 "gw_kg gross weight; wow weight on skids (0/1); skid_load_pct gear load over\n"
 "weight; nu_fpm main rotor induced velocity; vh_fpm hover induced velocity at the\n"
 "current thrust and density (the VRS functions' scale); vrs_x, vrs_z the edgewise\n"
-"and axial speeds over vh given to the VRS model.\n"
+"and axial speeds over vh given to the VRS model; vrs_margin_fpm the signed\n"
+"distance to Johnson's VRS region times vh (negative inside), in_vrs 1 inside;\n"
+"x_m, y_m position north and east of the start.\n"
 "\n"
 "Exit status: 0, 1 for bad input (with a message), 2 for a trim or solver failure.\n";
 
@@ -182,12 +185,12 @@ static int parse_args(int argc, char **argv, options *o)
     return 0;
 }
 
-#define NCOLS 29
+#define NCOLS 31
 static const char *const columns[NCOLS] = {
     "t_s", "lat_deg", "lon_deg", "alt_press_ft", "hagl_ft", "tas_kt", "gs_kt", "vs_fpm",
     "pitch_deg", "roll_deg", "heading_deg", "p_dps", "q_dps", "r_dps", "nz_g",
     "coll_pct", "lon_pct", "lat_pct", "ped_pct", "nr_pct", "gw_kg", "wow", "skid_load_pct",
-    "nu_fpm", "vh_fpm", "vrs_x", "vrs_z", "x_m", "y_m" };
+    "nu_fpm", "vh_fpm", "vrs_x", "vrs_z", "vrs_margin_fpm", "in_vrs", "x_m", "y_m" };
 
 /* One output row of recorder parameters. */
 static void record(const heli *h, const options *o, double t, const double *y, double gear_rest, double row[NCOLS])
@@ -228,6 +231,9 @@ static void record(const heli *h, const options *o, double t, const double *y, d
     *r++ = out.inflow_main.vh / FT * 60;
     *r++ = out.inflow_main.x;
     *r++ = out.inflow_main.z;
+    /* Johnson's VRS region (vrs.h): signed distance scaled by vh, and inside. */
+    *r++ = vrs_margin(out.inflow_main.x, out.inflow_main.z) * out.inflow_main.vh / FT * 60;
+    *r++ = vrs_inside(out.inflow_main.x, out.inflow_main.z);
     *r++ = y[RB_X];
     *r++ = y[RB_Y];
 }

@@ -16,7 +16,7 @@ ok "ground run exits 0" '[ $rc1 -eq 0 ] && [ $rc2 -eq 0 ]'
 ok "the same run twice gives bit-identical output" 'cmp -s "$tmp/a.csv" "$tmp/b.csv"'
 ok "8 Hz by default: 33 rows over 4 s plus the header" '[ "$(wc -l < "$tmp/a.csv")" -eq 34 ]'
 hdr=$(head -1 "$tmp/a.csv")
-ok "every column names its unit" '! tr , "\n" <<<"$hdr" | grep -qvE "_(s|deg|ft|kt|fpm|dps|g|pct|kg|m)$|^wow$|^vrs_[xz]$"'
+ok "every column names its unit" '! tr , "\n" <<<"$hdr" | grep -qvE "_(s|deg|ft|kt|fpm|dps|g|pct|kg|m)$|^wow$|^in_vrs$|^vrs_[xz]$"'
 ok "recorder columns present" 'grep -q "tas_kt" <<<"$hdr" && grep -q "vs_fpm" <<<"$hdr" && grep -q "nu_fpm,vh_fpm" <<<"$hdr"'
 # Weight on skids throughout the ground run.
 ok "weight on skids on the ground" '[ "$(cut -d, -f22 "$tmp/a.csv" | tail -n +2 | sort -u)" = "1.000000" ]'
