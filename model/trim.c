@@ -3,6 +3,7 @@
 */
 #include "trim.h"
 #include "atmosphere.h"
+#include "lugre.h"
 
 #include <kinsol/kinsol.h>
 #include <nvector/nvector_serial.h>
@@ -254,6 +255,63 @@ static void settle_height(trim_ctx *c, double *guess)
     guess[iz] = 0.5 * (lo + hi) / var_scale(V_Z);
 }
 
+/* One KINSOL solve from guess (scaled; the answer on success), Newton steps
+** bounded by max_step (scaled norm). 0, or -1 with a message; *worst the
+** largest scaled residual at the end. */
+static int solve(trim_ctx *c, double *guess, double max_step, long *iters, double *worst,
+                 char *err, size_t errlen)
+{
+    SUNContext ctx = NULL;
+    void *kin = NULL;
+    N_Vector u = NULL, us = NULL, fs = NULL;
+    SUNMatrix J = NULL;
+    SUNLinearSolver LS = NULL;
+    int rc = -1, n = c->nvar;
+    if (SUNContext_Create(NULL, &ctx)) { snprintf(err, errlen, "trim: SUNContext_Create failed"); return -1; }
+    u = N_VNew_Serial(n, ctx); us = N_VNew_Serial(n, ctx); fs = N_VNew_Serial(n, ctx);
+    J = SUNDenseMatrix(n, n, ctx);
+    kin = KINCreate(ctx);
+    if (!u || !us || !fs || !J || !kin) { snprintf(err, errlen, "trim: out of memory"); goto done; }
+    LS = SUNLinSol_Dense(u, J, ctx);
+    memcpy(N_VGetArrayPointer(u), guess, n * sizeof guess[0]);
+    N_VConst(1.0, us);
+    N_VConst(1.0, fs);
+    if (!LS || KINInit(kin, residual_fn, u) || KINSetUserData(kin, c) || KINSetLinearSolver(kin, LS, J)
+        || KINSetFuncNormTol(kin, 1e-7) || KINSetScaledStepTol(kin, 1e-12)
+        || KINSetMaxSetupCalls(kin, 1) || KINSetNumMaxIters(kin, 40) || KINSetMaxNewtonStep(kin, max_step)
+        || KINSetErrHandlerFn(kin, silent_handler, NULL)) {
+        snprintf(err, errlen, "trim: KINSOL setup failed");
+        goto done;
+    }
+    int flag = KINSol(kin, u, KIN_LINESEARCH, us, fs);
+    KINGetNumNonlinSolvIters(kin, iters);
+    /* Re-evaluate at the answer: the final state and averages. */
+    double f[TRIM_MAX];
+    N_Vector fv = N_VMake_Serial(n, f, ctx);
+    residual_fn(u, fv, c);
+    N_VDestroy(fv);
+    *worst = 0;
+    for (int i = 0; i < n; i++) *worst = isfinite(f[i]) ? fmax(*worst, fabs(f[i])) : INFINITY;
+    if (flag < 0 || !(*worst < 1e-4)) {
+        char *name = flag < 0 ? KINGetReturnFlagName(flag) : NULL;
+        snprintf(err, errlen, "trim: no trim found (%s, residual %.3g after %ld iterations)",
+                 name ? name : "stopped short of a solution", *worst, *iters);
+        free(name);
+        goto done;
+    }
+    memcpy(guess, N_VGetArrayPointer(u), n * sizeof guess[0]);
+    rc = 0;
+done:
+    if (kin) KINFree(&kin);
+    if (LS) SUNLinSolFree(LS);
+    if (J) SUNMatDestroy(J);
+    if (u) N_VDestroy(u);
+    if (us) N_VDestroy(us);
+    if (fs) N_VDestroy(fs);
+    SUNContext_Free(&ctx);
+    return rc;
+}
+
 int heli_trim(heli *h, const trim_setup *s, trim_result *r, char *err, size_t errlen)
 {
     trim_ctx c;
@@ -292,51 +350,37 @@ int heli_trim(heli *h, const trim_setup *s, trim_result *r, char *err, size_t er
         if (s->kind == TRIM_GROUND) settle_height(&c, guess);
     }
 
-    SUNContext ctx = NULL;
-    void *kin = NULL;
-    N_Vector u = NULL, us = NULL, fs = NULL;
-    SUNMatrix J = NULL;
-    SUNLinearSolver LS = NULL;
-    int rc = -1, n = c.nvar;
-    if (SUNContext_Create(NULL, &ctx)) { snprintf(err, errlen, "trim: SUNContext_Create failed"); return -1; }
-    u = N_VNew_Serial(n, ctx); us = N_VNew_Serial(n, ctx); fs = N_VNew_Serial(n, ctx);
-    J = SUNDenseMatrix(n, n, ctx);
-    kin = KINCreate(ctx);
-    if (!u || !us || !fs || !J || !kin) { snprintf(err, errlen, "trim: out of memory"); goto done; }
-    LS = SUNLinSol_Dense(u, J, ctx);
-    memcpy(N_VGetArrayPointer(u), guess, n * sizeof guess[0]);
-    N_VConst(1.0, us);
-    N_VConst(1.0, fs);
-    if (KINInit(kin, residual_fn, u) || KINSetUserData(kin, &c) || KINSetLinearSolver(kin, LS, J)
-        || KINSetFuncNormTol(kin, 1e-7) || KINSetScaledStepTol(kin, 1e-12)
-        || KINSetMaxSetupCalls(kin, 1) || KINSetNumMaxIters(kin, 40) || KINSetMaxNewtonStep(kin, 5.0)
-        || KINSetErrHandlerFn(kin, silent_handler, NULL)) {
-        snprintf(err, errlen, "trim: KINSOL setup failed");
-        goto done;
-    }
-    int flag = KINSol(kin, u, KIN_LINESEARCH, us, fs);
+    /* Newton, and if that fails (on the gear a long step can lift the
+    ** contacts off, where the Jacobian is singular) again with short steps. */
     long iters = 0;
-    double fnorm = 0;
-    KINGetNumNonlinSolvIters(kin, &iters);
-    KINGetFuncNorm(kin, &fnorm);
-    /* Re-evaluate at the answer: the final state and averages. */
-    double f[TRIM_MAX];
-    N_Vector fv = N_VMake_Serial(n, f, ctx);
-    residual_fn(u, fv, &c);
-    N_VDestroy(fv);
-    double worst = 0;
-    for (int i = 0; i < n; i++) if (fabs(f[i]) > worst || !isfinite(f[i])) worst = isfinite(f[i]) ? fabs(f[i]) : INFINITY;
-    if (flag < 0 || !(worst < 1e-4)) {
-        char *name = flag < 0 ? KINGetReturnFlagName(flag) : NULL;
-        snprintf(err, errlen, "trim: no trim found (%s, residual %.3g after %ld iterations)",
-                 name ? name : "stopped short of a solution", worst, iters);
-        free(name);
-        goto done;
+    double worst = INFINITY, u0[TRIM_MAX];
+    memcpy(u0, guess, sizeof u0);
+    int rc = solve(&c, guess, 5.0, &iters, &worst, err, errlen);
+    if (rc != 0 && s->kind == TRIM_GROUND) {
+        memcpy(guess, u0, sizeof u0);
+        rc = solve(&c, guess, 1.0, &iters, &worst, err, errlen);
     }
+    if (rc != 0) return -1;
     if (s->kind == TRIM_GROUND && !(c.avg.gear_normal > 0.01 * h->veh->mass * h->env.g)) {
         snprintf(err, errlen, "trim: at collective %.1f %% the vehicle does not rest on its gear (%.0f N on the ground)",
                  s->collective, c.avg.gear_normal);
-        goto done;
+        return -1;
+    }
+    if (s->kind == TRIM_GROUND) {
+        /* LuGre holds any bristle deflection at rest: a trim that needs more
+        ** than static friction would in truth slide. */
+        const struct vehicle *v = h->veh;
+        for (int g = 0; g < v->ngear; g++) {
+            const lugre_params *d[2] = { &v->gear[g].along, &v->gear[g].across };
+            for (int a = s->taxi_speed != 0; a < 2; a++) {
+                double z = c.y_end[h->i_gear + 2 * g + a];
+                if (fabs(d[a]->sigma0 * z) > d[a]->mu_s) {
+                    snprintf(err, errlen, "trim: the gear cannot hold at collective %.1f %%: %s needs %s friction %.2f, above static %.2f (it would slide)",
+                             s->collective, v->gear[g].name, a ? "sideways" : "along", fabs(d[a]->sigma0 * z), d[a]->mu_s);
+                    return -1;
+                }
+            }
+        }
     }
     *r = c.avg;
     memcpy(r->y, c.y_end, h->n * sizeof r->y[0]);
@@ -347,14 +391,5 @@ int heli_trim(heli *h, const trim_setup *s, trim_result *r, char *err, size_t er
     r->theta75 = vehicle_control_pitch(h->veh, CTRL_COLL, h->controls[CTRL_COLL])
                + h->veh->main.twist * (0.75 - h->veh->main.ref_radius);
     h->azimuth0 = 0;
-    rc = 0;
-done:
-    if (kin) KINFree(&kin);
-    if (LS) SUNLinSolFree(LS);
-    if (J) SUNMatDestroy(J);
-    if (u) N_VDestroy(u);
-    if (us) N_VDestroy(us);
-    if (fs) N_VDestroy(fs);
-    SUNContext_Free(&ctx);
-    return rc;
+    return 0;
 }
