@@ -14,6 +14,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #define DEG (M_PI / 180)
 
@@ -53,6 +54,14 @@ int main(void)
     CHECK(worst_speed < 0.02, "taxi holds its speed: along-track within 2 cm over 30 m (%.2g m)", worst_speed);
     CHECK(worst_att < 0.02 * DEG, "attitude within 0.02 deg (%.2g deg)", worst_att / DEG);
     sim_free(s);
+
+    /* At rest the free-rolling wheels (no brakes in the model) cannot hold
+    ** the forward-tilted rotor's push: the trim says so instead of leaning on
+    ** a LuGre bristle beyond static friction. */
+    trim_setup rest = { .kind = TRIM_GROUND, .collective = 25 };
+    trim_result rr;
+    rc = heli_trim(&h, &rest, &rr, err, sizeof err);
+    CHECK(rc == -1 && strstr(err, "would slide"), "at rest on rolling wheels: 'would slide' (%s)", err);
 
     rollover_setup rs = { .taxi_speed = 3, .coll = 20, .t_apply = 1, .t_end = 9 };
     rollover_default_limits(&rs.limits);
