@@ -39,7 +39,8 @@ typedef struct sim sim;
 
 void sim_default_options(sim_options *o);
 
-/* A solver for h (which must outlive it); NULL with err on failure. */
+/* A solver for h (which must outlive it; set its pilot first); NULL with
+** err on failure. */
 sim *sim_new(heli *h, const sim_options *o, char *err, size_t errlen);
 void sim_free(sim *s);
 

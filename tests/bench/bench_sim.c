@@ -2,8 +2,8 @@
 ** bench_sim.c: real-time factor (simulated seconds per CPU second) of the
 ** flight model on CVODE, with step and right-hand-side counts, for a 12 s
 ** ground run (Bo105 trimmed on its skids at 30 % collective, a 10 % pedal
-** and lateral cyclic step at 2 s) and a 60 s hover, with the dense and the
-** banded linear solver. Ratios are against the 500x target and against the
+** and lateral cyclic step at 2 s), 12 s of taxi on wheels (UH-60A) and a
+** 60 s hover, with the dense and the banded linear solver. Ratios are against the 500x target and against the
 ** dense solver measured in the same run.
 */
 #include "heli.h"
@@ -93,6 +93,21 @@ int main(void)
     if (profile) return 0;
     bench_result hb8 = run(&h, &ht, 60, &band8, 2);
     report("hover 60 s, band 8", &hb8, &hd, 2);
+
+    /* 12 s of taxi on wheels (UH-60A, 3 m/s, 20 % collective). */
+    static struct vehicle w;
+    if (vehicle_load(&w, "lut/vehicles/uh60a.txt", err, sizeof err) == 0) {
+        heli hw;
+        heli_init(&hw, &w, err, sizeof err);
+        trim_setup ws = { .kind = TRIM_GROUND, .collective = 20, .taxi_speed = 3 };
+        trim_result wt;
+        if (heli_trim(&hw, &ws, &wt, err, sizeof err) == 0) {
+            bench_result td = run(&hw, &wt, 12, &dense, repeat);
+            report("UH-60A taxi 12 s, dense", &td, &gd, repeat);
+        } else {
+            printf("UH-60A taxi trim failed: %s\n", err);
+        }
+    }
 
     /* The right-hand side alone. */
     double dy[HELI_MAX_STATES];
