@@ -26,15 +26,13 @@ int hfdm_register_table(sqlite3 *db, const hfdm_function *f, int n, void *user_d
 int hfdm_arg_double(sqlite3_value *v, double *out)
 {
     /* Numeric affinity, as SQLite's own math functions apply it: text that
-    ** looks like a number counts, other text and blobs do not. */
-    switch (sqlite3_value_numeric_type(v)) {
-    case SQLITE_INTEGER:
-    case SQLITE_FLOAT:
-        *out = sqlite3_value_double(v);
-        return isfinite(*out);
-    default:
-        return 0;
-    }
+    ** looks like a number counts, other text and blobs do not. Columns of
+    ** flight data are REAL: that case first, with one call into SQLite. */
+    int type = sqlite3_value_type(v);
+    if (type == SQLITE_TEXT) type = sqlite3_value_numeric_type(v);
+    if (type != SQLITE_FLOAT && type != SQLITE_INTEGER) return 0;
+    *out = sqlite3_value_double(v);
+    return isfinite(*out);
 }
 
 static void version_func(sqlite3_context *ctx, int argc, sqlite3_value **argv)

@@ -29,20 +29,20 @@ static int read_args(sqlite3_context *ctx, sqlite3_value **argv, int n, double *
     return 1;
 }
 
-/* (vx, vz, vh) made non-dimensional; 0 with a NULL result if meaningless. */
+/* (vx, vz, vh) made non-dimensional; 0 with a NULL result if meaningless.
+** The per-row cost of every VRS function is mostly here: keep it flat. */
 static int read_state(sqlite3_context *ctx, sqlite3_value **argv, double *x, double *z, double *vh)
 {
-    double a[3];
-    if (!read_args(ctx, argv, 3, a)) return 0;
-    if (!(a[2] > 0)) {
-        sqlite3_result_null(ctx);
-        return 0;
+    double vx, vz;
+    if (hfdm_arg_double(argv[0], &vx) && hfdm_arg_double(argv[1], &vz)
+        && hfdm_arg_double(argv[2], vh) && *vh > 0) {
+        double inv = 1 / *vh;
+        *x = fabs(vx) * inv;
+        *z = vz * inv;
+        return 1;
     }
-    double inv = 1 / a[2];
-    *x = fabs(a[0]) * inv;
-    *z = a[1] * inv;
-    *vh = a[2];
-    return 1;
+    sqlite3_result_null(ctx);
+    return 0;
 }
 
 static void margin_func(sqlite3_context *ctx, int argc, sqlite3_value **argv)
