@@ -106,6 +106,8 @@ typedef struct {
     long *line;      /* the file line of each row */
     long masked;
     long out_of_range;
+    long given[MAX_PARAMS];        /* per value: fields that held a number */
+    long rejected[MAX_PARAMS];     /* per value: of those, out of range */
 } flight_rows;
 
 typedef struct {
@@ -124,6 +126,7 @@ typedef struct {
     int n_maps;
     int n_values;             /* mapped parameters (maps other than t and flight) */
     int value_param[MAX_PARAMS]; /* parameter index of value k of a row */
+    int value_map[MAX_PARAMS];   /* map index of value k of a row */
     const hfdm_unit *time_unit;
 } importer;
 
@@ -350,7 +353,10 @@ static int load_map(importer *im)
     im->n_values = 0;
     for (int i = 0; i < im->n_maps; i++) {
         if (im->maps[i].param == COL_TIME) im->time_unit = im->maps[i].unit;
-        else if (im->maps[i].param >= 0) im->value_param[im->n_values++] = im->maps[i].param;
+        else if (im->maps[i].param >= 0) {
+            im->value_map[im->n_values] = i;
+            im->value_param[im->n_values++] = im->maps[i].param;
+        }
     }
     if (!im->time_unit) {
         fail("%s: no column is mapped to t (the time)", im->map_path);
@@ -486,6 +492,7 @@ static int read_record(importer *im, file_rows *fr, csv_reader *r, int n_header,
     double row[MAX_PARAMS + 1];
     int k = 0;
     long masked = 0, out_of_range = 0;
+    char bad[MAX_PARAMS] = {0};
     for (int i = 0; i < im->n_maps; i++) {
         const mapping *m = &im->maps[i];
         const char *s = r->field[m->field];
@@ -527,7 +534,10 @@ static int read_record(importer *im, file_rows *fr, csv_reader *r, int n_header,
             y = NAN;
         } else if (!ok || !(y >= p->min && y <= p->max)) {
             out_of_range++;
+            bad[k] = 2;
             y = NAN;
+        } else {
+            bad[k] = 1;
         }
         row[1 + k++] = y;
     }
@@ -547,6 +557,10 @@ static int read_record(importer *im, file_rows *fr, csv_reader *r, int n_header,
     f->line[f->n++] = r->line;
     f->masked += masked + out_of_range;
     f->out_of_range += out_of_range;
+    for (int j = 0; j < im->n_values; j++) {
+        f->given[j] += bad[j] != 0;
+        f->rejected[j] += bad[j] == 2;
+    }
     return 0;
 }
 
@@ -836,6 +850,28 @@ static int vehicle_exists(sqlite3 *db, const char *name)
     return found;
 }
 
+/* Which parameters lost values to their range; a warning when a column lost
+** every value it had (most likely a wrong unit in the map). */
+static void report_ranges(const importer *im, const char *path, const flight_rows *f)
+{
+    if (f->out_of_range == 0) return;
+    printf("%s: flight '%s': out of range:", path, f->name);
+    for (int k = 0, first = 1; k < im->n_values; k++)
+        if (f->rejected[k]) {
+            printf("%s %s %ld", first ? "" : ",", im->params[im->value_param[k]].name, f->rejected[k]);
+            first = 0;
+        }
+    printf("\n");
+    for (int k = 0; k < im->n_values; k++) {
+        const param *p = &im->params[im->value_param[k]];
+        if (f->given[k] > 1 && f->rejected[k] == f->given[k])
+            fprintf(stderr, "hfdm-import: warning: %s: flight '%s': all %ld values of column '%s'"
+                    " are outside %s's range %g to %g %s: is its unit right in the map?\n",
+                    path, f->name, f->given[k], im->maps[im->value_map[k]].column, p->name, p->min,
+                    p->max, p->unit->name);
+    }
+}
+
 /* Reads, checks and stores one file in one transaction; 0 or -1. */
 static int import_file(importer *im, const char *path)
 {
@@ -873,6 +909,7 @@ static int import_file(importer *im, const char *path)
                    path, f->name, f->n, f->v[0], f->v[(f->n - 1) * (1 + im->n_values)], f->masked,
                    f->masked - f->out_of_range, f->out_of_range, merged[i], sorted[i],
                    im->dry_run ? " (dry run)" : "");
+            report_ranges(im, path, f);
         }
     free_rows(&fr);
     return rc;

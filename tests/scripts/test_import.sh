@@ -108,7 +108,14 @@ q "DELETE FROM event_definition WHERE name = 'x'"
 # --- masked values: blank, NaN, NA, N/A, NULL; out of range (incl. below 0 K, inf, WOW 2)
 run -m $MAP "$DB" $D/masked.csv
 same "masked.csv imported" "$status" 0
-same "masked.csv summary counts" "$out" "$D/masked.csv: flight 'masked': 5 samples, t 0 to 4 s, 12 masked values (7 blank or NaN, 5 out of range), 0 duplicates merged, 0 rows reordered"
+same "masked.csv summary counts" "$(head -n 1 <<<"$out")" "$D/masked.csv: flight 'masked': 5 samples, t 0 to 4 s, 12 masked values (7 blank or NaN, 5 out of range), 0 duplicates merged, 0 rows reordered"
+same "masked.csv out of range per parameter" "$(sed -n 2p <<<"$out")" "$D/masked.csv: flight 'masked': out of range: ias 1, vertical_speed 1, roll 1, oat 1, weight_on_skids 1"
+same "no warning when a column keeps some values" "$err" ""
+printf 'Time (s),OAT\n0,59\n1,60\n2,61\n' > "$TMP/kelvin.csv"
+printf 'Time (s) = t s\nOAT = oat K\n' > "$TMP/kelvin.map"
+run -m "$TMP/kelvin.map" "$DB" "$TMP/kelvin.csv"
+same "a column entirely out of range: imported, with a warning" "$status|$err" \
+     "0|hfdm-import: warning: $TMP/kelvin.csv: flight 'kelvin': all 3 values of column 'OAT' are outside oat's range 183.15 to 333.15 K: is its unit right in the map?"
 same "masked count stored" "$(q "SELECT masked FROM flight WHERE name = 'masked'")" 12
 M="FROM sample WHERE flight = (SELECT id FROM flight WHERE name = 'masked')"
 same "blank, nan, N/A are NULL" "$(q "SELECT count(*) $M AND ias IS NULL AND t IN (0, 1, 2)")" 3
