@@ -62,6 +62,7 @@ static const char usage_text[] =
     "                          non-NULL values; discrete parameters take the last)\n"
     "      --on-unsorted=MODE  time going backwards: reject (default) or sort\n"
     "  -s, --separator C       field separator: one character, or 'tab' (default ',')\n"
+    "      --decimal-comma     numbers written 1,5 (with another separator, e.g. -s ';')\n"
     "      --schema FILE       run this schema script instead of the built-in one\n"
     "  -n, --dry-run           read and check everything, write nothing\n"
     "  -q, --quiet             no summary per flight\n"
@@ -115,7 +116,7 @@ typedef struct {
     const char *map_path, *flight_name, *schema_path;
     const char *vehicle, *tail, *date, *origin, *destination;
     double takeoff_mass, landing_mass; /* NAN when not given */
-    int on_duplicate, on_unsorted, dry_run, quiet;
+    int on_duplicate, on_unsorted, dry_run, quiet, decimal_comma;
     char sep;
     /* schema */
     sqlite3 *db;
@@ -495,7 +496,7 @@ static int read_record(importer *im, file_rows *fr, csv_reader *r, int n_header,
     char bad[MAX_PARAMS] = {0};
     for (int i = 0; i < im->n_maps; i++) {
         const mapping *m = &im->maps[i];
-        const char *s = r->field[m->field];
+        char *s = r->field[m->field];
         if (m->param == COL_FLIGHT) {
             if (!im->flight_name) flight = s;
             if (!*flight) {
@@ -505,6 +506,10 @@ static int read_record(importer *im, file_rows *fr, csv_reader *r, int n_header,
             continue;
         }
         double x, y;
+        if (im->decimal_comma) {
+            char *comma = strchr(s, ',');
+            if (comma) *comma = '.';
+        }
         if (m->clock) {
             if (!parse_clock(s, &row[0])) {
                 fail("%s:%ld: column '%s': missing or invalid time '%s' (hh:mm:ss)", path, r->line,
@@ -936,7 +941,8 @@ static int parse_mass(const char *arg, double *out)
 
 int main(int argc, char **argv)
 {
-    enum { O_VEHICLE = 256, O_TAIL, O_DATE, O_ORIGIN, O_DEST, O_TOM, O_LDM, O_DUP, O_UNSORTED, O_SCHEMA };
+    enum { O_VEHICLE = 256, O_TAIL, O_DATE, O_ORIGIN, O_DEST, O_TOM, O_LDM, O_DUP, O_UNSORTED, O_SCHEMA,
+           O_COMMA };
     static const struct option options[] = {
         {"map", required_argument, NULL, 'm'},
         {"flight", required_argument, NULL, 'f'},
@@ -951,6 +957,7 @@ int main(int argc, char **argv)
         {"on-unsorted", required_argument, NULL, O_UNSORTED},
         {"separator", required_argument, NULL, 's'},
         {"schema", required_argument, NULL, O_SCHEMA},
+        {"decimal-comma", no_argument, NULL, O_COMMA},
         {"dry-run", no_argument, NULL, 'n'},
         {"quiet", no_argument, NULL, 'q'},
         {"help", no_argument, NULL, 'h'},
@@ -972,6 +979,7 @@ int main(int argc, char **argv)
         case O_DEST: im.destination = optarg; break;
         case O_SCHEMA: im.schema_path = optarg; break;
         case 'n': im.dry_run = 1; break;
+        case O_COMMA: im.decimal_comma = 1; break;
         case 'q': im.quiet = 1; break;
         case 'h': fputs(usage_text, stdout); return 0;
         case O_TOM:
@@ -1008,6 +1016,10 @@ int main(int argc, char **argv)
     }
     if (!im.map_path || argc - optind < 2) {
         fail("%s (see --help)", !im.map_path ? "no map (-m MAP)" : "need a database and at least one file");
+        return 2;
+    }
+    if (im.decimal_comma && im.sep == ',') {
+        fail("--decimal-comma needs another separator (for example -s ';')");
         return 2;
     }
     if (im.flight_name && argc - optind > 2) {

@@ -185,6 +185,13 @@ same "time of day hh:mm:ss.fff" "$status|$(q "SELECT group_concat(t, ' ') FROM s
 printf 'Clock,IAS (kt)\n12:00:00,1\n12:61:00,2\n' > "$TMP/badclock.csv"
 refused "bad time of day" 1 "hfdm-import: $TMP/badclock.csv:3: column 'Clock': missing or invalid time '12:61:00' (hh:mm:ss)" -m "$TMP/clock.map" "$DB" "$TMP/badclock.csv"
 
+printf 'Time (s);IAS (kt)\n0;1,5\n0,5;2\n1;"2,25"\n' > "$TMP/comma.csv"
+run -m "$TMP/small.map" -s ';' --decimal-comma "$DB" "$TMP/comma.csv"
+same "decimal comma" "$status|$(q "SELECT group_concat(t || ':' || round(ias * 3600 / 1852, 9), ' ') FROM sample WHERE flight = (SELECT id FROM flight WHERE name = 'comma')")" \
+     "0|0.0:1.5 0.5:2.0 1.0:2.25"
+run -m "$TMP/small.map" --decimal-comma "$DB" "$TMP/comma.csv"
+same "decimal comma needs another separator" "$status|$err" "2|hfdm-import: --decimal-comma needs another separator (for example -s ';')"
+
 # --- wrong maps: usage errors, nothing read
 refused "unknown parameter" 2 "hfdm-import: $D/maps/bad_param.map:2: unknown parameter 'airspeed' (see table parameter)" -m $D/maps/bad_param.map "$DB" $D/good.csv
 refused "unknown unit" 2 "hfdm-import: $D/maps/bad_unit.map:2: unknown unit 'furlong/fortnight'" -m $D/maps/bad_unit.map "$DB" $D/good.csv
