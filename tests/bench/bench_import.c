@@ -2,7 +2,10 @@
 ** bench_import.c: hfdm-import against the sqlite3 shell's own .import of the
 ** same CSV (the baseline, measured in the same run). Target: ratio <= 2.
 **
-**   build/bench/bench_import [BUILD_DIR [ROWS]]     (default build, 200000)
+**   HFDM_BUILD=build build/bench/bench_import [EXTENSION [ROWS]]
+**
+** (tests/bench/run passes the extension's path, unused here; the tool is
+** HFDM_BUILD/hfdm-import, default build/; ROWS default 200000.)
 **
 ** Both load into a fresh database file in a temporary directory; the time is
 ** the CPU time (user + system) of the whole process, best of three: steadier
@@ -72,8 +75,9 @@ static int write_inputs(const char *dir, long rows)
 
 int main(int argc, char **argv)
 {
-    const char *build = argc > 1 ? argv[1] : "build";
+    const char *build = getenv("HFDM_BUILD") ? getenv("HFDM_BUILD") : "build";
     long rows = argc > 2 ? atol(argv[2]) : 200000;
+    if (rows < 1) rows = 200000;
     char dir[] = "/tmp/hfdm-bench-XXXXXX";
     if (!mkdtemp(dir) || write_inputs(dir, rows) != 0) {
         perror("bench_import");
