@@ -47,6 +47,15 @@ int main(void)
                    "dp/dh = -rho g0 at %g m", h);
     }
 
+    /* The inverses undo the forward model over the whole range, layer edges included. */
+    double worst_p = 0.0, worst_rho = 0.0;
+    for (double h = ISA_H_MIN; h <= ISA_H_MAX; h += 250.0) {
+        worst_p = fmax(worst_p, fabs(isa_pressure_altitude(isa_pressure(h)) - h));
+        worst_rho = fmax(worst_rho, fabs(isa_density_altitude(isa_density(h)) - h));
+    }
+    CHECK(worst_p < 1e-6, "pressure altitude round trip, -5 to 32 km every 250 m (worst %.2g m)", worst_p);
+    CHECK(worst_rho < 1e-6, "density altitude round trip, -5 to 32 km every 250 m (worst %.2g m)", worst_rho);
+
     /* Density from a non-standard temperature: ISA+20 at sea level. */
     CHECK_NEAR(air_density(101325.0, 308.15), 1.145494, 1e-6, "rho(101325 Pa, 35 degC)");
     /* Its density altitude by the closed troposphere form h = T0/L (1 - sigma^(1/4.255876))
