@@ -10,6 +10,8 @@ INSERT INTO event_definition (name, description, quantity, comparison, threshold
      'in_vrs', '>=', 1, 1.0, 3, NULL),
     ('vrs_risk', 'within 0.2 vh of the VRS region',
      'vrs_margin_norm', '<', 0.2, 1.0, 2, NULL),
+    ('vrs_rule', 'the traditional VRS rule, for comparison: descent above 300 ft/min below 30 kt IAS with torque above 20 %',
+     'low_speed_descent_rate', '>', 1.524, 1.0, 2, NULL),
     ('high_descent_rate_low_height', 'descent faster than 1000 ft/min below 300 ft AGL (hover phase)',
      'descent_rate', '>', 5.08, 2.0, 2, 'hover'),
     ('roll_on_ground', 'roll attitude above 6 deg on the ground (critical rollover angle 5-8 deg)',

@@ -147,6 +147,7 @@ INSERT INTO event_quantity (name, unit, description) VALUES
     ('vrs_margin_norm', '1',     'the same in units of vh (0.2: the risk band of open FDM systems)'),
     ('in_vrs',          '1',     '1 inside the VRS region, else 0'),
     ('descent_rate',    'm/s',   'minus the vertical speed'),
+    ('low_speed_descent_rate', 'm/s', 'descent rate while IAS (else vx) is below 30 kt and torque above 20 %, else 0: the POLARIS / flight manual VRS stand-in'),
     ('vx',              'm/s',   'air-relative horizontal speed (sample_derived)'),
     ('ias',             'm/s',   'indicated airspeed'),
     ('ground_speed',    'm/s',   'ground speed'),
@@ -345,6 +346,9 @@ FROM (SELECT e.name AS definition, e.comparison, e.threshold, e.level, e.min_dur
                  WHEN 'vrs_margin_norm' THEN d.vrs_margin / d.vh
                  WHEN 'in_vrs' THEN d.in_vrs
                  WHEN 'descent_rate' THEN -d.vz
+                 WHEN 'low_speed_descent_rate' THEN
+                     CASE WHEN coalesce(d.ias, d.vx) < 15.4333 AND d.torque > 0.2 THEN -d.vz
+                          WHEN coalesce(d.ias, d.vx) >= 15.4333 OR d.torque <= 0.2 THEN 0 END
                  WHEN 'vx' THEN d.vx
                  WHEN 'ias' THEN d.ias
                  WHEN 'ground_speed' THEN d.ground_speed

@@ -122,7 +122,7 @@ SELECT 'flight summary', samples IS NULL AND max_ias = 40 FROM flight_summary WH
 .read sql/events.sql
 .read sql/events.sql
 SELECT 'example vehicles', count(*) = 3 FROM vehicle;
-SELECT 'example event definitions (vrs defined already)', count(*) = 3 + 9 - 1 FROM event_definition;
+SELECT 'example event definitions (vrs defined already)', count(*) = 3 + 10 - 1 FROM event_definition;
 SELECT 'R22 rotor speed from the tip speed', abs(rotor_speed * 1.04 * rotor_radius - 212.8) < 0.05 FROM vehicle WHERE vehicle = 'R22';
 SELECT 'example definitions run', count(*) >= 0 FROM event_detected;
 
@@ -134,8 +134,8 @@ INSERT INTO sample VALUES (7, 0, 47, 11, 500, 100, 400, 20, 21, 20, -3, 0.05, -0
 INSERT INTO event_definition (name, quantity, comparison, threshold)
 SELECT 'all ' || name, name, '>', -1e300 FROM event_quantity;
 SELECT 'every event quantity is computed',
-       (SELECT count(*) FROM event_quantity) = 17
-       AND (SELECT count(value) FROM event_sample WHERE flight = 7 AND definition LIKE 'all %') = 17;
+       (SELECT count(*) FROM event_quantity) = 18
+       AND (SELECT count(value) FROM event_sample WHERE flight = 7 AND definition LIKE 'all %') = 18;
 SELECT 'abs quantities', (SELECT value FROM event_sample WHERE flight = 7 AND definition = 'all abs_yaw_rate') = 0.3
        AND (SELECT value FROM event_sample WHERE flight = 7 AND definition = 'all yaw_rate') = -0.3;
 
@@ -148,3 +148,8 @@ VALUES ('hover descent', 'descent_rate', '>', 5, 'hover');
 SELECT 'a phase change splits a run',
        group_concat(t_start || '-' || t_end, ' ') = '0.0-1.0 3.0-4.0'
 FROM (SELECT * FROM event_detected WHERE definition = 'hover descent' AND flight = 8 ORDER BY t_start);
+SELECT 'low speed descent rate: slow and powered', (SELECT value FROM event_sample WHERE flight = 7 AND definition = 'all low_speed_descent_rate') = 0;
+UPDATE sample SET ias = 10, torque = 0.5 WHERE flight = 7;
+SELECT 'low speed descent rate: below 30 kt with power', (SELECT value FROM event_sample WHERE flight = 7 AND definition = 'all low_speed_descent_rate') = 3;
+UPDATE sample SET torque = NULL WHERE flight = 7;
+SELECT 'low speed descent rate: unknown torque', (SELECT value FROM event_sample WHERE flight = 7 AND definition = 'all low_speed_descent_rate') IS NULL;
