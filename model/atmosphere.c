@@ -128,3 +128,8 @@ double isa_density_altitude(double density)
 {
     return invert(density, 1);
 }
+
+double isa_density_dev(double h, double dT)
+{
+    return air_density(isa_pressure(h), isa_temperature(h) + dT);
+}
