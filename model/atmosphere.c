@@ -1,12 +1,14 @@
 /*
 ** atmosphere.c: the ICAO Standard Atmosphere by layers (see atmosphere.h).
 **
-** In a layer with base Hb, Tb, pb and lapse rate L:
+** In a layer with reference Hb, Tb, pb and lapse rate L:
 **   T = Tb + L (H - Hb)
 **   p = pb (T / Tb)^(-g0 / (R L))          L != 0
 **   p = pb exp(-g0 (H - Hb) / (R Tb))      L == 0
-** The base pressures follow from p0 by the same formulas, so nothing but the
-** defining constants of Doc 7488 is written down here.
+** The first layer's reference is sea level (T0, p0; it holds below sea level
+** too, down to ISA_H_MIN); the bases above follow by the same formulas, so
+** nothing but the defining constants of Doc 7488 is written down here. The
+** troposphere, where helicopters fly, costs one pow() per call.
 */
 #include <math.h>
 
@@ -18,7 +20,7 @@ typedef struct {
 } isa_layer;
 
 static const isa_layer layers[] = {
-    {ISA_H_MIN, -0.0065},
+    {0.0, -0.0065}, /* reference at sea level; valid from ISA_H_MIN */
     {11000.0, 0.0},
     {20000.0, 0.0010},
 };
@@ -42,14 +44,11 @@ static void layer_state(int i, double tb, double pb, double h, double *t, double
     }
 }
 
-/* Base temperature and pressure of layer i (the first one's from sea level). */
+/* Reference temperature and pressure of layer i. */
 static void layer_base(int i, double *tb, double *pb)
 {
-    /* The first layer's base lies below sea level: go down from the sea-level state. */
-    double t0 = ISA_T0 + layers[0].lapse * (layers[0].base - 0.0);
-    double p0 = ISA_P0 * pow(t0 / ISA_T0, -ISA_G0 / (ISA_R * layers[0].lapse));
-    *tb = t0;
-    *pb = p0;
+    *tb = ISA_T0;
+    *pb = ISA_P0;
     for (int k = 0; k < i; k++) layer_state(k, *tb, *pb, layer_top(k), tb, pb);
 }
 
@@ -104,14 +103,14 @@ static double layer_invert(int i, double tb, double pb, double target, int densi
 static double invert(double target, int density)
 {
     if (!(target > 0.0) || !isfinite(target)) return NAN;
-    double tb, pb;
+    double tb, pb, tl, pl;
     layer_base(0, &tb, &pb);
+    layer_state(0, tb, pb, ISA_H_MIN, &tl, &pl); /* the lowest point modelled */
+    if (target > (density ? air_density(pl, tl) : pl)) return NAN;
     for (int i = 0; i < N_LAYERS; i++) {
         double tt, pt;
         layer_state(i, tb, pb, layer_top(i), &tt, &pt);
-        double qb = density ? air_density(pb, tb) : pb;
         double qt = density ? air_density(pt, tt) : pt;
-        if (i == 0 && target > qb) return NAN;
         if (target >= qt) return layer_invert(i, tb, pb, target, density);
         tb = tt;
         pb = pt;
@@ -131,5 +130,6 @@ double isa_density_altitude(double density)
 
 double isa_density_dev(double h, double dT)
 {
-    return air_density(isa_pressure(h), isa_temperature(h) + dT);
+    double t, p;
+    return isa_state(h, &t, &p) == 0 ? air_density(p, t + dT) : NAN;
 }

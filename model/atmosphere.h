@@ -37,10 +37,11 @@ double air_density(double pressure, double temperature);
 ** (pressure altitude) or this density [kg/m^3] (density altitude); NAN when
 ** that altitude lies outside the model's range. */
 double isa_pressure_altitude(double pressure);
+double isa_density_altitude(double density);
 
 /* Density [kg/m^3] at pressure altitude h [m] on a day ISA + dT [K]: the
-** pressure of the standard column, the temperature dT warmer. */
+** pressure of the standard column, the temperature dT warmer; NAN outside
+** the range or at or below 0 K. */
 double isa_density_dev(double h, double dT);
-double isa_density_altitude(double density);
 
 #endif

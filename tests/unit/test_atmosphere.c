@@ -63,6 +63,13 @@ int main(void)
     CHECK_NEAR(isa_density_altitude(1.145494), 288.15 / 0.0065 * (1 - pow(1.145494 / 1.225, 1 / 4.255876)),
                0.05, "ISA+20 at sea level: density altitude 693.5 m");
 
+    /* A day ISA + dT: the standard pressure, a warmer temperature. */
+    CHECK_NEAR(isa_density_dev(0.0, 20.0), 101325.0 / (287.05287 * 308.15), 1e-12, "ISA+20 at sea level");
+    CHECK_NEAR(isa_density_dev(5000.0, -10.0), 54019.9 / (287.05287 * 245.65), 1.5e-5, "ISA-10 at 5000 m");
+    CHECK(isa_density_dev(1000.0, 0.0) == isa_density(1000.0), "ISA+0 is the standard density");
+    CHECK(isnan(isa_density_dev(0.0, -300.0)), "below absolute zero: NaN");
+    CHECK(isnan(isa_density_dev(40000.0, 0.0)), "above 32 km: NaN");
+
     /* Outside the model and meaningless input. */
     CHECK(isa_state(32000.1, &(double){0}, &(double){0}) == -1, "above 32 km refused");
     CHECK(isa_state(-5000.1, &(double){0}, &(double){0}) == -1, "below -5 km refused");
