@@ -1,0 +1,221 @@
+/*
+** bench_rollover.c: cost of the rollover boundary look-ups and sweep throughput.
+**
+**   build/bench/bench_rollover [BUILD_DIR]     (default build)
+**
+** 1. Per row, rollover_ttc(cyc, ped, coll) against the plain scan
+**    SELECT count(*) FROM t WHERE cyc + ped + coll < 0 over the same rows,
+**    for a 41 x 41 x 3 and a 201 x 201 x 11 grid (target: within 1.5x of
+**    the scan, and the two grids within 10 % of each other), with rows
+**    spread at random over the grid and along a flight-like track. CPU
+**    time, best of REPEAT interleaved runs.
+** 2. Sweep throughput in runs/s with --jobs 1 and 2, and the scaling: with
+**    BUILD/hfdm-sweep if it has the flight model, else with the tests-only
+**    analytic double (build/tests/hfdm-sweep-double) made CPU-bound by
+**    HFDM_DOUBLE_SPIN_US (labelled as such: that measures the machinery).
+**    The machine is shared: the scaling is only as good as the second core
+**    is free.
+*/
+#include <sqlite3.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#define ROWS 1000000
+#define REPEAT 7
+
+static double now_s(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return t.tv_sec + t.tv_nsec * 1e-9;
+}
+
+static void exec_or_die(sqlite3 *db, const char *sql)
+{
+    char *err = NULL;
+    if (sqlite3_exec(db, sql, NULL, NULL, &err) != SQLITE_OK) {
+        fprintf(stderr, "bench_rollover: %s\n  in: %.200s\n", err, sql);
+        exit(1);
+    }
+}
+
+/* CPU time of one run of a one-value query [s] (CPU, not wall time: the
+** machine is shared). */
+static double run_time(sqlite3 *db, const char *sql, long long *result)
+{
+    sqlite3_stmt *st;
+    if (sqlite3_prepare_v2(db, sql, -1, &st, NULL) != SQLITE_OK) {
+        fprintf(stderr, "bench_rollover: %s\n", sqlite3_errmsg(db));
+        exit(1);
+    }
+    struct timespec a, b;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &a);
+    if (sqlite3_step(st) != SQLITE_ROW) {
+        fprintf(stderr, "bench_rollover: %s\n", sqlite3_errmsg(db));
+        exit(1);
+    }
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &b);
+    *result = sqlite3_column_int64(st, 0);
+    sqlite3_finalize(st);
+    return (b.tv_sec - a.tv_sec) + (b.tv_nsec - a.tv_nsec) * 1e-9;
+}
+
+/* The best of REPEAT interleaved runs of each query [s]. */
+static void best_times(sqlite3 *db, const char *const *sql, int n, double *best)
+{
+    long long result;
+    for (int q = 0; q < n; q++) best[q] = 1e30;
+    for (int r = 0; r < REPEAT; r++)
+        for (int q = 0; q < n; q++) {
+            double t = run_time(db, sql[q], &result);
+            if (t < best[q]) best[q] = t;
+        }
+}
+
+/* A database with one boundary of nc x n x n points and ROWS query rows. */
+static sqlite3 *make_db(const char *ext, int n, int nc)
+{
+    sqlite3 *db;
+    char sql[2048];
+    sqlite3_open(":memory:", &db);
+    sqlite3_enable_load_extension(db, 1);
+    char *err = NULL;
+    if (sqlite3_load_extension(db, ext, NULL, &err) != SQLITE_OK) {
+        fprintf(stderr, "bench_rollover: cannot load %s: %s\n", ext, err);
+        exit(1);
+    }
+    exec_or_die(db, "CREATE TABLE rollover_boundary (sweep TEXT NOT NULL, vehicle TEXT NOT NULL,"
+                " coll REAL NOT NULL, cyc REAL NOT NULL, ped REAL NOT NULL, ttc REAL, cause TEXT,"
+                " max_roll_deg REAL, max_roll_rate_dps REAL, max_yaw_rate_dps REAL,"
+                " status TEXT NOT NULL, message TEXT, PRIMARY KEY (sweep, coll, cyc, ped))"
+                " WITHOUT ROWID");
+    /* A smooth bowl of ttc: the values do not matter, only the grid size. */
+    snprintf(sql, sizeof sql,
+             "WITH RECURSIVE k(v) AS (SELECT 0 UNION ALL SELECT v + 1 FROM k WHERE v < %d),"
+             " i(v) AS (SELECT 0 UNION ALL SELECT v + 1 FROM i WHERE v < %d)"
+             " INSERT INTO rollover_boundary SELECT 'b', 'b', 20 + 20.0 * k.v / %d,"
+             " -150 + 300.0 * a.v / %d, -150 + 300.0 * b.v / %d,"
+             " 10 * exp(-((-150 + 300.0 * a.v / %d) * (-150 + 300.0 * a.v / %d)"
+             " + (-150 + 300.0 * b.v / %d) * (-150 + 300.0 * b.v / %d)) / 20000.0),"
+             " 'roll_angle', 1, 1, 1, 'ok', NULL FROM k, i a, i b",
+             nc - 1, n - 1, nc > 1 ? nc - 1 : 1, n - 1, n - 1, n - 1, n - 1, n - 1, n - 1);
+    exec_or_die(db, sql);
+    exec_or_die(db, "CREATE TABLE t(cyc REAL, ped REAL, coll REAL)");
+    return db;
+}
+
+/* Query rows: "random" spreads them uniformly over the grid (every look-up a
+** cache miss on a large grid); "track" is a random walk of the controls, as
+** samples of flight data are. */
+static void fill_rows(sqlite3 *db, int track)
+{
+    char sql[1024];
+    exec_or_die(db, "DELETE FROM t");
+    if (!track)
+        snprintf(sql, sizeof sql,
+                 "WITH RECURSIVE r(x) AS (SELECT 0 UNION ALL SELECT x + 1 FROM r WHERE x < %d)"
+                 " INSERT INTO t SELECT (abs(random()) %% 3000000) / 10000.0 - 150,"
+                 " (abs(random()) %% 3000000) / 10000.0 - 150,"
+                 " 20 + (abs(random()) %% 200000) / 10000.0 FROM r", ROWS - 1);
+    else
+        snprintf(sql, sizeof sql,
+                 "WITH RECURSIVE r(x, c, p, k) AS (SELECT 0, 0.0, 0.0, 30.0 UNION ALL"
+                 " SELECT x + 1, max(-150, min(150, c + (abs(random()) %% 2001 - 1000) / 1000.0)),"
+                 " max(-150, min(150, p + (abs(random()) %% 2001 - 1000) / 1000.0)),"
+                 " max(20, min(40, k + (abs(random()) %% 2001 - 1000) / 10000.0))"
+                 " FROM r WHERE x < %d) INSERT INTO t SELECT c, p, k FROM r", ROWS - 1);
+    exec_or_die(db, sql);
+}
+
+static void lookup_bench(const char *ext)
+{
+    static const int sizes[2][2] = {{41, 3}, {201, 11}};
+    static const char *const queries[] = {
+        "SELECT count(*) FROM t WHERE cyc + ped + coll < 0",
+        "SELECT count(*) FROM t WHERE rollover_ttc(cyc, ped, coll) < 5",
+        "SELECT count(*) FROM t WHERE rollover_ttc(cyc, ped, coll, 'b') < 5",
+    };
+    static const char *const kinds[2] = {"random points", "flight-like track"};
+    double ratio[2][2];
+    for (int s = 0; s < 2; s++) {
+        sqlite3 *db = make_db(ext, sizes[s][0], sizes[s][1]);
+        for (int track = 0; track < 2; track++) {
+            double best[3];
+            fill_rows(db, track);
+            best_times(db, queries, 3, best);
+            ratio[s][track] = best[1] / best[0];
+            printf("grid %dx%dx%d, %s: scan %.1f ns/row, rollover_ttc %.1f ns/row (ratio %.2f),"
+                   " with the vehicle named %.1f ns/row (ratio %.2f)\n",
+                   sizes[s][0], sizes[s][0], sizes[s][1], kinds[track], best[0] / ROWS * 1e9,
+                   best[1] / ROWS * 1e9, best[1] / best[0], best[2] / ROWS * 1e9,
+                   best[2] / best[0]);
+        }
+        sqlite3_close(db);
+    }
+    for (int track = 0; track < 2; track++)
+        printf("ratio rollover_ttc / scan, %s: %.2f (41x41x3), %.2f (201x201x11); "
+               "large / small grid %.2f\n", kinds[track], ratio[0][track], ratio[1][track],
+               ratio[1][track] / ratio[0][track]);
+}
+
+/* Runs one sweep from scratch; runs per second, and the failed points. */
+static double sweep_rate(const char *tool, const char *env, int jobs, int points, long *failed)
+{
+    char cmd[2048];
+    const char *db = "/tmp/bench_rollover_sweep.db";
+    /* At rest (taxi speed 0) and 30 % collective, where the model trims. */
+    snprintf(cmd, sizeof cmd, "rm -f %s %s-wal %s-shm; %s %s --db %s --vehicle bo105 "
+             "--taxi-speed 0 --coll 30 --cyc -150:150:%d --ped -150:150:%d --jobs %d --quiet",
+             db, db, db, env, tool, db, points, points, jobs);
+    double t0 = now_s();
+    int rc = system(cmd);
+    double t = now_s() - t0;
+    sqlite3 *h;
+    *failed = -1;
+    if (sqlite3_open(db, &h) == SQLITE_OK) {
+        sqlite3_stmt *st;
+        if (sqlite3_prepare_v2(h, "SELECT count(*) FROM rollover_boundary WHERE status = 'failed'",
+                               -1, &st, NULL) == SQLITE_OK && sqlite3_step(st) == SQLITE_ROW)
+            *failed = sqlite3_column_int64(st, 0);
+        sqlite3_finalize(st);
+    }
+    sqlite3_close(h);
+    snprintf(cmd, sizeof cmd, "rm -f %s %s-wal %s-shm", db, db, db);
+    if (rc != 0 || system(cmd) != 0) {
+        fprintf(stderr, "bench_rollover: sweep failed (status %d)\n", rc);
+        return 0;
+    }
+    return points * points / t;
+}
+
+static void sweep_bench(const char *build)
+{
+    char real[1024], dbl[1024];
+    snprintf(real, sizeof real, "%s/hfdm-sweep", build);
+    snprintf(dbl, sizeof dbl, "%s/tests/hfdm-sweep-double", build);
+    /* The real tool says so when it was built without the flight model. */
+    char probe[1200];
+    snprintf(probe, sizeof probe, "%s --help >/dev/null 2>&1", real);
+    int have_model = access(real, X_OK) == 0 && system(probe) == 0;
+    const char *tool = have_model ? real : dbl;
+    const char *env = have_model ? "" : "HFDM_DOUBLE_SPIN_US=2000";
+    int points = have_model ? 9 : 21;
+    long f1, f2;
+    double r1 = sweep_rate(tool, env, 1, points, &f1), r2 = sweep_rate(tool, env, 2, points, &f2);
+    printf("sweep (%s, %d points, %ld failed): %.1f runs/s with 1 job, %.1f with 2: "
+           "scaling %.2f\n", have_model ? "flight model" : "tests-only double, 2 ms of CPU per run",
+           points * points, f1, r1, r2, r1 > 0 ? r2 / r1 : 0);
+}
+
+int main(int argc, char **argv)
+{
+    const char *build = argc > 1 ? argv[1] : "build";
+    char ext[1024];
+    snprintf(ext, sizeof ext, "%s/hfdm", build);
+    lookup_bench(ext);
+    sweep_bench(build);
+    return 0;
+}
