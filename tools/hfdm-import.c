@@ -62,6 +62,7 @@ static const char usage_text[] =
     "                          non-NULL values; discrete parameters take the last)\n"
     "      --on-unsorted=MODE  time going backwards: reject (default) or sort\n"
     "  -s, --separator C       field separator: one character, or 'tab' (default ',')\n"
+    "      --decimal-comma     numbers written 1,5 (with another separator, e.g. -s ';')\n"
     "      --schema FILE       run this schema script instead of the built-in one\n"
     "  -n, --dry-run           read and check everything, write nothing\n"
     "  -q, --quiet             no summary per flight\n"
@@ -106,6 +107,8 @@ typedef struct {
     long *line;      /* the file line of each row */
     long masked;
     long out_of_range;
+    long given[MAX_PARAMS];        /* per value: fields that held a number */
+    long rejected[MAX_PARAMS];     /* per value: of those, out of range */
 } flight_rows;
 
 typedef struct {
@@ -113,7 +116,7 @@ typedef struct {
     const char *map_path, *flight_name, *schema_path;
     const char *vehicle, *tail, *date, *origin, *destination;
     double takeoff_mass, landing_mass; /* NAN when not given */
-    int on_duplicate, on_unsorted, dry_run, quiet;
+    int on_duplicate, on_unsorted, dry_run, quiet, decimal_comma;
     char sep;
     /* schema */
     sqlite3 *db;
@@ -124,6 +127,7 @@ typedef struct {
     int n_maps;
     int n_values;             /* mapped parameters (maps other than t and flight) */
     int value_param[MAX_PARAMS]; /* parameter index of value k of a row */
+    int value_map[MAX_PARAMS];   /* map index of value k of a row */
     const hfdm_unit *time_unit;
 } importer;
 
@@ -350,7 +354,10 @@ static int load_map(importer *im)
     im->n_values = 0;
     for (int i = 0; i < im->n_maps; i++) {
         if (im->maps[i].param == COL_TIME) im->time_unit = im->maps[i].unit;
-        else if (im->maps[i].param >= 0) im->value_param[im->n_values++] = im->maps[i].param;
+        else if (im->maps[i].param >= 0) {
+            im->value_map[im->n_values] = i;
+            im->value_param[im->n_values++] = im->maps[i].param;
+        }
     }
     if (!im->time_unit) {
         fail("%s: no column is mapped to t (the time)", im->map_path);
@@ -486,9 +493,10 @@ static int read_record(importer *im, file_rows *fr, csv_reader *r, int n_header,
     double row[MAX_PARAMS + 1];
     int k = 0;
     long masked = 0, out_of_range = 0;
+    char bad[MAX_PARAMS] = {0};
     for (int i = 0; i < im->n_maps; i++) {
         const mapping *m = &im->maps[i];
-        const char *s = r->field[m->field];
+        char *s = r->field[m->field];
         if (m->param == COL_FLIGHT) {
             if (!im->flight_name) flight = s;
             if (!*flight) {
@@ -498,6 +506,10 @@ static int read_record(importer *im, file_rows *fr, csv_reader *r, int n_header,
             continue;
         }
         double x, y;
+        if (im->decimal_comma) {
+            char *comma = strchr(s, ',');
+            if (comma) *comma = '.';
+        }
         if (m->clock) {
             if (!parse_clock(s, &row[0])) {
                 fail("%s:%ld: column '%s': missing or invalid time '%s' (hh:mm:ss)", path, r->line,
@@ -527,7 +539,10 @@ static int read_record(importer *im, file_rows *fr, csv_reader *r, int n_header,
             y = NAN;
         } else if (!ok || !(y >= p->min && y <= p->max)) {
             out_of_range++;
+            bad[k] = 2;
             y = NAN;
+        } else {
+            bad[k] = 1;
         }
         row[1 + k++] = y;
     }
@@ -547,6 +562,10 @@ static int read_record(importer *im, file_rows *fr, csv_reader *r, int n_header,
     f->line[f->n++] = r->line;
     f->masked += masked + out_of_range;
     f->out_of_range += out_of_range;
+    for (int j = 0; j < im->n_values; j++) {
+        f->given[j] += bad[j] != 0;
+        f->rejected[j] += bad[j] == 2;
+    }
     return 0;
 }
 
@@ -836,6 +855,28 @@ static int vehicle_exists(sqlite3 *db, const char *name)
     return found;
 }
 
+/* Which parameters lost values to their range; a warning when a column lost
+** every value it had (most likely a wrong unit in the map). */
+static void report_ranges(const importer *im, const char *path, const flight_rows *f)
+{
+    if (f->out_of_range == 0) return;
+    printf("%s: flight '%s': out of range:", path, f->name);
+    for (int k = 0, first = 1; k < im->n_values; k++)
+        if (f->rejected[k]) {
+            printf("%s %s %ld", first ? "" : ",", im->params[im->value_param[k]].name, f->rejected[k]);
+            first = 0;
+        }
+    printf("\n");
+    for (int k = 0; k < im->n_values; k++) {
+        const param *p = &im->params[im->value_param[k]];
+        if (f->given[k] > 1 && f->rejected[k] == f->given[k])
+            fprintf(stderr, "hfdm-import: warning: %s: flight '%s': all %ld values of column '%s'"
+                    " are outside %s's range %g to %g %s: is its unit right in the map?\n",
+                    path, f->name, f->given[k], im->maps[im->value_map[k]].column, p->name, p->min,
+                    p->max, p->unit->name);
+    }
+}
+
 /* Reads, checks and stores one file in one transaction; 0 or -1. */
 static int import_file(importer *im, const char *path)
 {
@@ -873,6 +914,7 @@ static int import_file(importer *im, const char *path)
                    path, f->name, f->n, f->v[0], f->v[(f->n - 1) * (1 + im->n_values)], f->masked,
                    f->masked - f->out_of_range, f->out_of_range, merged[i], sorted[i],
                    im->dry_run ? " (dry run)" : "");
+            report_ranges(im, path, f);
         }
     free_rows(&fr);
     return rc;
@@ -899,7 +941,8 @@ static int parse_mass(const char *arg, double *out)
 
 int main(int argc, char **argv)
 {
-    enum { O_VEHICLE = 256, O_TAIL, O_DATE, O_ORIGIN, O_DEST, O_TOM, O_LDM, O_DUP, O_UNSORTED, O_SCHEMA };
+    enum { O_VEHICLE = 256, O_TAIL, O_DATE, O_ORIGIN, O_DEST, O_TOM, O_LDM, O_DUP, O_UNSORTED, O_SCHEMA,
+           O_COMMA };
     static const struct option options[] = {
         {"map", required_argument, NULL, 'm'},
         {"flight", required_argument, NULL, 'f'},
@@ -914,6 +957,7 @@ int main(int argc, char **argv)
         {"on-unsorted", required_argument, NULL, O_UNSORTED},
         {"separator", required_argument, NULL, 's'},
         {"schema", required_argument, NULL, O_SCHEMA},
+        {"decimal-comma", no_argument, NULL, O_COMMA},
         {"dry-run", no_argument, NULL, 'n'},
         {"quiet", no_argument, NULL, 'q'},
         {"help", no_argument, NULL, 'h'},
@@ -935,6 +979,7 @@ int main(int argc, char **argv)
         case O_DEST: im.destination = optarg; break;
         case O_SCHEMA: im.schema_path = optarg; break;
         case 'n': im.dry_run = 1; break;
+        case O_COMMA: im.decimal_comma = 1; break;
         case 'q': im.quiet = 1; break;
         case 'h': fputs(usage_text, stdout); return 0;
         case O_TOM:
@@ -971,6 +1016,10 @@ int main(int argc, char **argv)
     }
     if (!im.map_path || argc - optind < 2) {
         fail("%s (see --help)", !im.map_path ? "no map (-m MAP)" : "need a database and at least one file");
+        return 2;
+    }
+    if (im.decimal_comma && im.sep == ',') {
+        fail("--decimal-comma needs another separator (for example -s ';')");
         return 2;
     }
     if (im.flight_name && argc - optind > 2) {
