@@ -50,12 +50,13 @@ static double monotone_root(double x, double z, double lo, double hi, double v0)
 
 double vrs_momentum_polish(double x, double z, double v)
 {
-    /* Quadratic convergence: once a step is below 1e-6 v, the error left
-    ** after it is of order 1e-12 v. */
+    /* Quadratic convergence: once a step is below 1e-4 v, the error left
+    ** after it is of order 1e-8 v (below the tables' errors); from the
+    ** tabulated guess that is the first step. */
     for (int i = 0; i < 4 && v > 0; i++) {
         double dg, g = quartic(x, z, v, &dg), step = g / dg;
         v -= step;
-        if (fabs(step) < 1e-6 * v) return v;
+        if (fabs(step) < 1e-4 * v) return v;
     }
     return NAN;
 }
