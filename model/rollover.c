@@ -3,8 +3,10 @@
 **
 ** The case trims the vehicle on its gear (model/trim.h, TRIM_GROUND) at the
 ** collective and taxi speed; a run starts from that state, holds the trim
-** controls until t_apply, then steps the lateral cyclic by cyc and the pedal
-** by ped [% of travel, added to the trim positions] and integrates with the
+** controls until t_apply, then steps the lateral cyclic to cyc and the pedal
+** to ped [% of travel: positions, as a recorder gives them, so the safe
+** region's centre moves with the trim, as in the paper's Fig. 15] and
+** integrates with the
 ** critical conditions as CVODE root functions (model/sim.h) until the first
 ** is hit or t_end. The maxima are taken at 10 ms output points and at the
 ** root itself.
@@ -70,6 +72,12 @@ void rollover_case_free(rollover_case *c)
     free(c);
 }
 
+void rollover_case_trim(const rollover_case *c, double *cyc, double *ped)
+{
+    *cyc = c->trim.controls[CTRL_LAT];
+    *ped = c->trim.controls[CTRL_PED];
+}
+
 static void track(rollover_result *out, const double *y)
 {
     out->max_roll = fmax(out->max_roll, fabs(y[RB_PHI]));
@@ -87,8 +95,8 @@ int rollover_run(rollover_case *c, double cyc, double ped, rollover_result *out)
     double trim[4], step[4];
     memcpy(trim, c->trim.controls, sizeof trim);
     memcpy(step, trim, sizeof step);
-    step[CTRL_LAT] += cyc;
-    step[CTRL_PED] += ped;
+    step[CTRL_LAT] = cyc;
+    step[CTRL_PED] = ped;
     c->schedule.n = 0;
     schedule_add(&c->schedule, 0, trim);
     schedule_add(&c->schedule, s->t_apply, trim);

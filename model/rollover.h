@@ -2,7 +2,8 @@
 ** rollover.h: one point of a rollover boundary sweep (the paper's Figs. 11-15).
 **
 ** A case is the vehicle trimmed in ground taxi at one collective; a run
-** applies off-trim steps of lateral cyclic and pedal at t_apply and
+** steps lateral cyclic and pedal from their trim positions to the run's
+** positions (cyc, ped: absolute, as recorded, not offsets) at t_apply and
 ** integrates until the first critical condition (each a CVODE root function,
 ** so the hitting time is exact) or t_end. Controls in percent of travel
 ** (lateral cyclic and pedal -100..+100 around centre, collective 0..100; the
@@ -60,6 +61,10 @@ typedef struct rollover_case rollover_case;
 /* Trims the starting condition; NULL with a message in err on failure. */
 rollover_case *rollover_case_new(const struct vehicle *v, const rollover_setup *s,
                                  char *err, size_t errlen);
+/* The trim positions of lateral cyclic and pedal [% of travel]: a run to
+** them is the neutral run. */
+void rollover_case_trim(const rollover_case *c, double *cyc, double *ped);
+
 /* Runs one grid point from the trimmed state; 0, or -1 with out->status set. */
 int rollover_run(rollover_case *c, double cyc, double ped, rollover_result *out);
 void rollover_case_free(rollover_case *c);

@@ -3,7 +3,8 @@
 -- Written by hfdm-sweep (which creates exactly this schema; a test compares
 -- the two) and read by the extension's rollover_ttc() and companions.
 -- One sweep is a starting condition (a vehicle trimmed in ground taxi) and a
--- grid of off-trim control steps; each grid point is one simulated run.
+-- grid of control positions stepped to from the trim; each grid point is one
+-- simulated run.
 -- Controls in percent of travel: lateral cyclic and pedal -100..+100 around
 -- centre (the sweep may go beyond), collective 0..100.
 
@@ -37,8 +38,8 @@ CREATE TABLE IF NOT EXISTS rollover_boundary (
     sweep             TEXT NOT NULL REFERENCES rollover_sweep(sweep),
     vehicle           TEXT NOT NULL,
     coll              REAL NOT NULL,       -- collective [% of travel]
-    cyc               REAL NOT NULL,       -- lateral cyclic step [% of travel]
-    ped               REAL NOT NULL,       -- pedal step [% of travel]
+    cyc               REAL NOT NULL,       -- lateral cyclic stepped to [% of travel]
+    ped               REAL NOT NULL,       -- pedal stepped to [% of travel]
     ttc               REAL,                -- time to the first critical condition [s]
     cause             TEXT,                -- none, roll_angle, roll_rate, yaw_rate, slide
     max_roll_deg      REAL,                -- maxima of |roll angle| [deg],

@@ -33,7 +33,9 @@ int main(void)
     if (!CHECK(c != NULL, "trimmed case at 30 %% collective (%s)", c ? "ok" : err)) return CHECK_DONE();
 
     rollover_result n1, n2, r;
-    CHECK(rollover_run(c, 0, 0, &n1) == 0, "neutral run");
+    double cyc0, ped0;   /* runs take control positions: steps are from the trim */
+    rollover_case_trim(c, &cyc0, &ped0);
+    CHECK(rollover_run(c, cyc0, ped0, &n1) == 0, "neutral run (the trim positions)");
     printf("# neutral: cause %s, max roll %.3f deg, max yaw rate %.3f deg/s\n", rollover_cause_name(n1.cause),
            n1.max_roll / DEG, n1.max_yaw_rate / DEG);
     CHECK(n1.cause == ROLLOVER_NONE && n1.max_roll < 1 * DEG, "neutral inputs never roll the vehicle");
@@ -41,7 +43,7 @@ int main(void)
 
     const double steps[][2] = { { 60, 0 }, { -60, 0 }, { -40, 80 } };
     for (int i = 0; i < 3; i++) {
-        int rc = rollover_run(c, steps[i][0], steps[i][1], &r);
+        int rc = rollover_run(c, cyc0 + steps[i][0], ped0 + steps[i][1], &r);
         printf("# cyc %+.0f %% ped %+.0f %%: %s after %.3f s, max roll %.2f deg, roll rate %.1f deg/s, yaw rate %.1f deg/s\n",
                steps[i][0], steps[i][1], rollover_cause_name(r.cause), r.ttc, r.max_roll / DEG,
                r.max_roll_rate / DEG, r.max_yaw_rate / DEG);
@@ -49,10 +51,10 @@ int main(void)
               "cyclic %+.0f %%, pedal %+.0f %% rolls past 30 deg, stopped at the root", steps[i][0], steps[i][1]);
         CHECK(r.ttc > 0.1 && r.ttc < s.t_end - s.t_apply, "with a hitting time inside the window (%.3f s)", r.ttc);
     }
-    CHECK(rollover_run(c, 0, 0, &n2) == 0, "neutral run after rollovers (CVodeReInit)");
+    CHECK(rollover_run(c, cyc0, ped0, &n2) == 0, "neutral run after rollovers (CVodeReInit)");
     CHECK(memcmp(&n1, &n2, sizeof n1) == 0, "the same run twice is bit-identical");
     rollover_result r2;
-    rollover_run(c, -40, 80, &r2);
+    rollover_run(c, cyc0 - 40, ped0 + 80, &r2);
     CHECK(memcmp(&r, &r2, sizeof r) == 0 && r.ttc == r2.ttc, "a rollover run twice is bit-identical");
     rollover_case_free(c);
 

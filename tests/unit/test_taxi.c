@@ -69,8 +69,10 @@ int main(void)
     rollover_case *c = rollover_case_new(&v, &rs, err, sizeof err);
     if (!CHECK(c != NULL, "taxi rollover case (%s)", c ? "ok" : err)) return CHECK_DONE();
     rollover_result n, p;
-    rollover_run(c, 0, 0, &n);
-    rollover_run(c, -60, 100, &p);
+    double cyc0, ped0;
+    rollover_case_trim(c, &cyc0, &ped0);
+    rollover_run(c, cyc0, ped0, &n);
+    rollover_run(c, cyc0 - 60, ped0 + 100, &p);
     printf("# taxi: neutral max roll %.3f deg; cyc -60 ped +100: %s after %.2f s, max roll %.1f deg, yaw rate %.1f deg/s\n",
            n.max_roll / DEG, rollover_cause_name(p.cause), p.ttc, p.max_roll / DEG, p.max_yaw_rate / DEG);
     CHECK(n.status == ROLLOVER_OK && n.cause == ROLLOVER_NONE && n.max_roll < 1 * DEG, "taxi with neutral inputs never rolls");
