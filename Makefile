@@ -39,7 +39,7 @@ UNITS      = $(UNIT_SRC:tests/unit/%.c=$(B)/tests/%)
 BENCHES    = $(BENCH_SRC:tests/bench/%.c=$(B)/bench/%)
 DOUBLES    = $(DOUBLE_SRC:tests/double/%.c=$(B)/tests/%)
 
-.PHONY: all test bench demo deps deps-check node-deps clean
+.PHONY: all test bench demo boundary deps deps-check node-deps clean
 all: $(B)/hfdm.so $(TOOLS) $(UNITS) $(DOUBLES)
 
 $(B)/obj/%.o: %.c
@@ -103,6 +103,17 @@ bench: all $(BENCHES)
 
 demo: deps all
 	examples/demo.sh $(B)
+
+# The shipped rollover boundary (lut/rollover_bo105.sql): the paper's grid of
+# lateral cyclic and pedal for the Bo105 at rest on its skids (it cannot taxi
+# on them), at three collectives below lift-off (hover trim is 40 %).
+BOUNDARY = --vehicle bo105 --taxi-speed 0 --coll 20,30,35 --cyc -150:150:41 \
+           --ped -150:150:41 --t-apply 2 --t-end 12
+boundary: all
+	@mkdir -p $(B)/boundary
+	rm -f $(B)/boundary/bo105.db
+	$(B)/hfdm-sweep --db $(B)/boundary/bo105.db $(BOUNDARY) --quiet
+	tools/export-boundary.sh $(B)/boundary/bo105.db hfdm-sweep $(BOUNDARY) > lut/rollover_bo105.sql
 
 deps:
 	.ci/deps
