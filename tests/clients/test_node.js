@@ -37,7 +37,7 @@ function near(got, want, tol, what) {
 // test_python.py).
 function documentedFunctions(readme) {
     const found = new Set();
-    const heading = /^###\s+`([A-Za-z_][A-Za-z0-9_]*)\((.*)\)`\s*$/;
+    const heading = /^###\s+`([A-Za-z_][A-Za-z0-9_]*)\(([^`]*)\)`/;
     for (const line of readme.split(/\r?\n/)) {
         const m = heading.exec(line);
         if (!m) continue;

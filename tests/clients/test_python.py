@@ -58,7 +58,7 @@ def documented_functions(readme):
     all of its arguments, so `f(a [, b, c])` is f/1 and f/3, and
     `f(a [, b [, c]])` is f/1, f/2 and f/3."""
     found = set()
-    heading = re.compile(r"^###\s+`([A-Za-z_][A-Za-z0-9_]*)\((.*)\)`\s*$")
+    heading = re.compile(r"^###\s+`([A-Za-z_][A-Za-z0-9_]*)\(([^`]*)\)`")
     for line in readme.splitlines():
         m = heading.match(line)
         if not m:
