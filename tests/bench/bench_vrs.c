@@ -2,7 +2,7 @@
 ** bench_vrs.c: what the VRS functions cost in a table scan, against what
 ** SQLite itself spends reading the same three columns.
 **
-**   build/bench/bench_vrs [EXTENSION]        (default build/hfdm.so)
+**   build/bench/bench_vrs [EXTENSION | BUILD_DIR]   (default build/hfdm.so)
 **
 ** Fills an in-memory table with 2 million (vx, vz, vh) samples spread like
 ** flight data (mostly forward flight, some hover, some descent near vortex
@@ -18,6 +18,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
 
 #define N_ROWS 2000000
@@ -136,21 +137,29 @@ static double median(double *v, int n)
 
 int main(int argc, char **argv)
 {
-    const char *extension = argc > 1 ? argv[1] : "build/hfdm.so";
+    const char *arg = argc > 1 ? argv[1] : "build";
+    struct stat st;
+    int is_dir = stat(arg, &st) == 0 && S_ISDIR(st.st_mode);
+    char *extension = sqlite3_mprintf(is_dir ? "%s/hfdm.so" : "%s", arg);
     sqlite3 *db = NULL;
     sqlite3_stmt *stmt[N_QUERIES] = {0};
     double ns[N_QUERIES][REPETITIONS], ratio[N_QUERIES][REPETITIONS];
     sqlite3_int64 count[N_QUERIES];
     char *err = NULL;
 
-    if (sqlite3_open(":memory:", &db) != SQLITE_OK) return fail(db, "cannot open a database");
+    if (!extension || sqlite3_open(":memory:", &db) != SQLITE_OK) {
+        sqlite3_free(extension);
+        return fail(db, "cannot open a database");
+    }
     sqlite3_db_config(db, SQLITE_DBCONFIG_ENABLE_LOAD_EXTENSION, 1, NULL);
     if (sqlite3_load_extension(db, extension, NULL, &err) != SQLITE_OK) {
         fprintf(stderr, "bench_vrs: cannot load %s: %s\n", extension, err ? err : "?");
         sqlite3_free(err);
+        sqlite3_free(extension);
         sqlite3_close(db);
         return 1;
     }
+    sqlite3_free(extension);
     if (fill(db)) return fail(db, "cannot fill the table");
     for (size_t q = 0; q < N_QUERIES; q++) {
         char *sql = sqlite3_mprintf("SELECT count(*) FROM t WHERE %s", queries[q].where);
