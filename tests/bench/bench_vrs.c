@@ -9,8 +9,10 @@
 ** ring state), then runs each query below once per repetition, one after
 ** the other, REPETITIONS times in this one process. Prints the median
 ** nanoseconds per row and the median ratio to the baseline of the same
-** repetition, with the target beside it. It judges nothing: a benchmark
-** informs, the tests never assert a time.
+** repetition, with the target beside it. The same samples also go through
+** the model's functions directly (model/vrs.h, no SQL), in the same loop:
+** what the physics costs, next to what the SQL layer adds. It judges
+** nothing: a benchmark informs, the tests never assert a time.
 */
 #include <math.h>
 #include <sqlite3.h>
@@ -20,6 +22,8 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <time.h>
+
+#include "vrs.h"
 
 #define N_ROWS 2000000
 #define REPETITIONS 11
@@ -75,6 +79,30 @@ static void sample(uint64_t *state, double *vx, double *vz, double *vh)
     }
 }
 
+/* The model alone over non-dimensional samples: a sum, so nothing is optimized away. */
+static double sum_margin(const double *x, const double *z, int n)
+{
+    double s = 0;
+    for (int i = 0; i < n; i++) s += vrs_margin(x[i], z[i]);
+    return s;
+}
+
+static double sum_inflow(const double *x, const double *z, int n)
+{
+    double s = 0;
+    for (int i = 0; i < n; i++) s += vrs_inflow(x[i], z[i], 1.0, 1.0);
+    return s;
+}
+
+static const struct {
+    const char *label;
+    double (*run)(const double *x, const double *z, int n);
+} direct[] = {
+    {"vrs_margin(x, z)", sum_margin},
+    {"vrs_inflow(x, z, 1, 1)", sum_inflow},
+};
+#define N_DIRECT (sizeof direct / sizeof direct[0])
+
 static int fail(sqlite3 *db, const char *what)
 {
     fprintf(stderr, "bench_vrs: %s: %s\n", what, db ? sqlite3_errmsg(db) : "out of memory");
@@ -82,7 +110,8 @@ static int fail(sqlite3 *db, const char *what)
     return 1;
 }
 
-static int fill(sqlite3 *db)
+/* The table, and the same samples divided by vh in x[], z[]. */
+static int fill(sqlite3 *db, double *x, double *z)
 {
     sqlite3_stmt *insert;
     uint64_t state = 2005; /* the year of Johnson's report */
@@ -92,6 +121,8 @@ static int fill(sqlite3 *db)
     for (int i = 0; i < N_ROWS; i++) {
         double vx, vz, vh;
         sample(&state, &vx, &vz, &vh);
+        x[i] = fabs(vx) / vh;
+        z[i] = vz / vh;
         sqlite3_bind_double(insert, 1, vx);
         sqlite3_bind_double(insert, 2, vz);
         sqlite3_bind_double(insert, 3, vh);
@@ -145,10 +176,15 @@ int main(int argc, char **argv)
     sqlite3_stmt *stmt[N_QUERIES] = {0};
     double ns[N_QUERIES][REPETITIONS], ratio[N_QUERIES][REPETITIONS];
     sqlite3_int64 count[N_QUERIES];
+    double direct_ns[N_DIRECT][REPETITIONS], direct_ratio[N_DIRECT][REPETITIONS];
+    volatile double sink = 0;
+    double *x = malloc(N_ROWS * sizeof *x), *z = malloc(N_ROWS * sizeof *z);
     char *err = NULL;
 
-    if (!extension || sqlite3_open(":memory:", &db) != SQLITE_OK) {
+    if (!extension || !x || !z || sqlite3_open(":memory:", &db) != SQLITE_OK) {
         sqlite3_free(extension);
+        free(x);
+        free(z);
         return fail(db, "cannot open a database");
     }
     sqlite3_db_config(db, SQLITE_DBCONFIG_ENABLE_LOAD_EXTENSION, 1, NULL);
@@ -156,26 +192,42 @@ int main(int argc, char **argv)
         fprintf(stderr, "bench_vrs: cannot load %s: %s\n", extension, err ? err : "?");
         sqlite3_free(err);
         sqlite3_free(extension);
+        free(x);
+        free(z);
         sqlite3_close(db);
         return 1;
     }
     sqlite3_free(extension);
-    if (fill(db)) return fail(db, "cannot fill the table");
+    if (fill(db, x, z)) {
+        free(x);
+        free(z);
+        return fail(db, "cannot fill the table");
+    }
     for (size_t q = 0; q < N_QUERIES; q++) {
         char *sql = sqlite3_mprintf("SELECT count(*) FROM t WHERE %s", queries[q].where);
         int rc = sql ? sqlite3_prepare_v2(db, sql, -1, &stmt[q], NULL) : SQLITE_NOMEM;
         sqlite3_free(sql);
         if (rc != SQLITE_OK) {
             for (size_t k = 0; k < q; k++) sqlite3_finalize(stmt[k]);
+            free(x);
+            free(z);
             return fail(db, queries[q].where);
         }
     }
 
     for (size_t q = 0; q < N_QUERIES; q++) time_scan(stmt[q], &count[q]); /* warm-up */
-    for (int r = 0; r < REPETITIONS; r++)
+    for (int r = 0; r < REPETITIONS; r++) {
         for (size_t q = 0; q < N_QUERIES; q++) ns[q][r] = time_scan(stmt[q], &count[q]);
-    for (int r = 0; r < REPETITIONS; r++)
+        for (size_t d = 0; d < N_DIRECT; d++) {
+            double start = now_ns();
+            sink += direct[d].run(x, z, N_ROWS);
+            direct_ns[d][r] = (now_ns() - start) / N_ROWS;
+        }
+    }
+    for (int r = 0; r < REPETITIONS; r++) {
         for (size_t q = 0; q < N_QUERIES; q++) ratio[q][r] = ns[q][r] / ns[0][r];
+        for (size_t d = 0; d < N_DIRECT; d++) direct_ratio[d][r] = direct_ns[d][r] / ns[0][r];
+    }
 
     printf("bench_vrs: %d rows of (vx, vz, vh), %d repetitions, medians; %s\n",
            N_ROWS, REPETITIONS, sqlite3_libversion());
@@ -194,7 +246,15 @@ int main(int argc, char **argv)
         printf("  note: vrs_margin < 0 and in_vrs = 1 disagree on %lld rows\n",
                (long long)llabs(count[2] - count[3]));
 
+    printf("  %-36s %8s %7s\n", "the model alone (no SQL), per call", "ns", "of base");
+    for (size_t d = 0; d < N_DIRECT; d++)
+        printf("  %-36s %8.1f %6.2fx\n", direct[d].label, median(direct_ns[d], REPETITIONS),
+               median(direct_ratio[d], REPETITIONS));
+    if (isnan(sink)) printf("  note: the model gave NaN for some samples\n");
+
     for (size_t q = 0; q < N_QUERIES; q++) sqlite3_finalize(stmt[q]);
     sqlite3_close(db);
+    free(x);
+    free(z);
     return 0;
 }
