@@ -108,7 +108,14 @@ q "DELETE FROM event_definition WHERE name = 'x'"
 # --- masked values: blank, NaN, NA, N/A, NULL; out of range (incl. below 0 K, inf, WOW 2)
 run -m $MAP "$DB" $D/masked.csv
 same "masked.csv imported" "$status" 0
-same "masked.csv summary counts" "$out" "$D/masked.csv: flight 'masked': 5 samples, t 0 to 4 s, 12 masked values (7 blank or NaN, 5 out of range), 0 duplicates merged, 0 rows reordered"
+same "masked.csv summary counts" "$(head -n 1 <<<"$out")" "$D/masked.csv: flight 'masked': 5 samples, t 0 to 4 s, 12 masked values (7 blank or NaN, 5 out of range), 0 duplicates merged, 0 rows reordered"
+same "masked.csv out of range per parameter" "$(sed -n 2p <<<"$out")" "$D/masked.csv: flight 'masked': out of range: ias 1, vertical_speed 1, roll 1, oat 1, weight_on_skids 1"
+same "no warning when a column keeps some values" "$err" ""
+printf 'Time (s),OAT\n0,59\n1,60\n2,61\n' > "$TMP/kelvin.csv"
+printf 'Time (s) = t s\nOAT = oat K\n' > "$TMP/kelvin.map"
+run -m "$TMP/kelvin.map" "$DB" "$TMP/kelvin.csv"
+same "a column entirely out of range: imported, with a warning" "$status|$err" \
+     "0|hfdm-import: warning: $TMP/kelvin.csv: flight 'kelvin': all 3 values of column 'OAT' are outside oat's range 183.15 to 333.15 K: is its unit right in the map?"
 same "masked count stored" "$(q "SELECT masked FROM flight WHERE name = 'masked'")" 12
 M="FROM sample WHERE flight = (SELECT id FROM flight WHERE name = 'masked')"
 same "blank, nan, N/A are NULL" "$(q "SELECT count(*) $M AND ias IS NULL AND t IN (0, 1, 2)")" 3
@@ -177,6 +184,13 @@ same "time of day hh:mm:ss.fff" "$status|$(q "SELECT group_concat(t, ' ') FROM s
      "0|86399.5 86400.0 86401.25"
 printf 'Clock,IAS (kt)\n12:00:00,1\n12:61:00,2\n' > "$TMP/badclock.csv"
 refused "bad time of day" 1 "hfdm-import: $TMP/badclock.csv:3: column 'Clock': missing or invalid time '12:61:00' (hh:mm:ss)" -m "$TMP/clock.map" "$DB" "$TMP/badclock.csv"
+
+printf 'Time (s);IAS (kt)\n0;1,5\n0,5;2\n1;"2,25"\n' > "$TMP/comma.csv"
+run -m "$TMP/small.map" -s ';' --decimal-comma "$DB" "$TMP/comma.csv"
+same "decimal comma" "$status|$(q "SELECT group_concat(t || ':' || round(ias * 3600 / 1852, 9), ' ') FROM sample WHERE flight = (SELECT id FROM flight WHERE name = 'comma')")" \
+     "0|0.0:1.5 0.5:2.0 1.0:2.25"
+run -m "$TMP/small.map" --decimal-comma "$DB" "$TMP/comma.csv"
+same "decimal comma needs another separator" "$status|$err" "2|hfdm-import: --decimal-comma needs another separator (for example -s ';')"
 
 # --- wrong maps: usage errors, nothing read
 refused "unknown parameter" 2 "hfdm-import: $D/maps/bad_param.map:2: unknown parameter 'airspeed' (see table parameter)" -m $D/maps/bad_param.map "$DB" $D/good.csv

@@ -47,12 +47,28 @@ int main(void)
                    "dp/dh = -rho g0 at %g m", h);
     }
 
+    /* The inverses undo the forward model over the whole range, layer edges included. */
+    double worst_p = 0.0, worst_rho = 0.0;
+    for (double h = ISA_H_MIN; h <= ISA_H_MAX; h += 250.0) {
+        worst_p = fmax(worst_p, fabs(isa_pressure_altitude(isa_pressure(h)) - h));
+        worst_rho = fmax(worst_rho, fabs(isa_density_altitude(isa_density(h)) - h));
+    }
+    CHECK(worst_p < 1e-6, "pressure altitude round trip, -5 to 32 km every 250 m (worst %.2g m)", worst_p);
+    CHECK(worst_rho < 1e-6, "density altitude round trip, -5 to 32 km every 250 m (worst %.2g m)", worst_rho);
+
     /* Density from a non-standard temperature: ISA+20 at sea level. */
     CHECK_NEAR(air_density(101325.0, 308.15), 1.145494, 1e-6, "rho(101325 Pa, 35 degC)");
     /* Its density altitude by the closed troposphere form h = T0/L (1 - sigma^(1/4.255876))
     ** (sigma = rho/rho0; 4.255876 = g0/(R L) - 1): 693.5 m, 2275 ft. */
     CHECK_NEAR(isa_density_altitude(1.145494), 288.15 / 0.0065 * (1 - pow(1.145494 / 1.225, 1 / 4.255876)),
                0.05, "ISA+20 at sea level: density altitude 693.5 m");
+
+    /* A day ISA + dT: the standard pressure, a warmer temperature. */
+    CHECK_NEAR(isa_density_dev(0.0, 20.0), 101325.0 / (287.05287 * 308.15), 1e-12, "ISA+20 at sea level");
+    CHECK_NEAR(isa_density_dev(5000.0, -10.0), 54019.9 / (287.05287 * 245.65), 1.5e-5, "ISA-10 at 5000 m");
+    CHECK(isa_density_dev(1000.0, 0.0) == isa_density(1000.0), "ISA+0 is the standard density");
+    CHECK(isnan(isa_density_dev(0.0, -300.0)), "below absolute zero: NaN");
+    CHECK(isnan(isa_density_dev(40000.0, 0.0)), "above 32 km: NaN");
 
     /* Outside the model and meaningless input. */
     CHECK(isa_state(32000.1, &(double){0}, &(double){0}) == -1, "above 32 km refused");
