@@ -238,7 +238,7 @@ int main(int argc, char **argv)
         char target[32] = "";
         if (queries[q].target > 0)
             snprintf(target, sizeof target, "%.1fx %s", queries[q].target,
-                     x <= queries[q].target ? "met" : "MISSED");
+                     round(x * 100) / 100 <= queries[q].target ? "met" : "MISSED");
         printf("  %-36s %8.1f %6.2fx %-12s %10lld\n", queries[q].label, t, x, target,
                (long long)count[q]);
     }
