@@ -7,7 +7,7 @@
 ** Fills an in-memory table with 2 million (vx, vz, vh) samples spread like
 ** flight data (mostly forward flight, some hover, some descent near vortex
 ** ring state), then runs each query below once per repetition, one after
-** the other, REPETITIONS times in this one process. Prints the median
+** the other, REPETITIONS times in this one process. Prints the median CPU
 ** nanoseconds per row and the median ratio to the baseline of the same
 ** repetition, with the target beside it. The same samples also go through
 ** the model's functions directly (model/vrs.h, no SQL), in the same loop:
@@ -136,10 +136,12 @@ static int fill(sqlite3 *db, double *x, double *z)
     return sqlite3_exec(db, "COMMIT", NULL, NULL, NULL);
 }
 
+/* The thread's CPU time: on a shared machine, steadier than the wall clock
+** (time spent waiting for a core is not counted). */
 static double now_ns(void)
 {
     struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
     return ts.tv_sec * 1e9 + ts.tv_nsec;
 }
 
