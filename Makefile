@@ -82,7 +82,7 @@ $(B)/tests/hfdm-%: tests/double/hfdm-%.c $(TOOL_OBJ) $(wildcard tools/*.h) $(wil
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -Itools $< $(TOOL_OBJ) -o $@ -lsqlite3 $(LIBS) -lpthread
 
-$(B)/tests/%: tests/unit/%.c tests/unit/check.h $(B)/libhfdm_model.a
+$(B)/tests/%: tests/unit/%.c tests/unit/check.h tests/unit/fixture.h $(B)/libhfdm_model.a
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -Itests/unit $< $(B)/libhfdm_model.a -o $@ $(SUNDIALS) $(LIBS)
 

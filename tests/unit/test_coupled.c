@@ -9,6 +9,7 @@
 ** simplification acts as an internal hinge moment).
 */
 #include "check.h"
+#include "fixture.h"
 #include "heli.h"
 #include "sim.h"
 
@@ -60,10 +61,7 @@ int main(void)
 {
     static struct vehicle v;
     char err[512];
-    if (vehicle_load(&v, "lut/vehicles/bo105.txt", err, sizeof err) != 0) {
-        CHECK(0, "load bo105: %s", err);
-        return CHECK_DONE();
-    }
+    if (load_vehicle(&v, "lut/vehicles/bo105.txt")) return CHECK_DONE();
     /* Vacuum: no section forces, no surfaces, no drag, no gear, no gravity. */
     memset(v.main_table.cl, 0, sizeof v.main_table.cl);
     memset(v.main_table.cd, 0, sizeof v.main_table.cd);

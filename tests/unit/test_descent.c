@@ -8,6 +8,7 @@
 ** descent below the band. The same run twice is bit-identical.
 */
 #include "check.h"
+#include "fixture.h"
 #include "heli.h"
 #include "sim.h"
 #include "trim.h"
@@ -63,11 +64,7 @@ static int fly(struct vehicle *v, double f, descent *d)
 int main(void)
 {
     static struct vehicle v;
-    char err[512];
-    if (vehicle_load(&v, "lut/vehicles/bo105.txt", err, sizeof err) != 0) {
-        CHECK(0, "load bo105: %s", err);
-        return CHECK_DONE();
-    }
+    if (load_vehicle(&v, "lut/vehicles/bo105.txt")) return CHECK_DONE();
     static descent on, off, again;
     CHECK(fly(&v, 1.0, &on) == 0, "descent with the VRS increment integrates");
     CHECK(fly(&v, 0.0, &off) == 0, "descent without it integrates");

@@ -6,6 +6,7 @@
 ** vehicle off is an error, not a ground trim.
 */
 #include "check.h"
+#include "fixture.h"
 #include "heli.h"
 #include "sim.h"
 #include "trim.h"
@@ -20,10 +21,7 @@ int main(void)
 {
     static struct vehicle v;
     char err[512];
-    if (vehicle_load(&v, "lut/vehicles/bo105.txt", err, sizeof err) != 0) {
-        CHECK(0, "load bo105: %s", err);
-        return CHECK_DONE();
-    }
+    if (load_vehicle(&v, "lut/vehicles/bo105.txt")) return CHECK_DONE();
     heli h;
     heli_init(&h, &v, err, sizeof err);
     const double w = v.mass * h.env.g;

@@ -7,6 +7,7 @@
 ** (CVodeReInit) and repeat bit for bit; a bad setup is an error.
 */
 #include "check.h"
+#include "fixture.h"
 #include "rollover.h"
 #include "vehicle.h"
 
@@ -20,10 +21,7 @@ int main(void)
 {
     static struct vehicle v;
     char err[512];
-    if (vehicle_load(&v, "lut/vehicles/bo105.txt", err, sizeof err) != 0) {
-        CHECK(0, "load bo105: %s", err);
-        return CHECK_DONE();
-    }
+    if (load_vehicle(&v, "lut/vehicles/bo105.txt")) return CHECK_DONE();
     rollover_setup s = { .taxi_speed = 0, .coll = 30, .t_apply = 2, .t_end = 12 };
     rollover_default_limits(&s.limits);
     CHECK_NEAR(s.limits.roll_angle, 30 * DEG, 1e-15, "default roll limit 30 deg (the paper's cut-off)");

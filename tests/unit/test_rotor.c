@@ -9,6 +9,7 @@
 ** periodic response and the multiblade coordinates averaged over a turn.
 */
 #include "check.h"
+#include "fixture.h"
 #include "rotor.h"
 #include "vehicle.h"
 
@@ -62,11 +63,7 @@ static rotor_inputs hover_inputs(const struct vehicle *v, double theta0, double 
 int main(void)
 {
     static struct vehicle v;
-    char err[512];
-    if (vehicle_load(&v, "lut/vehicles/bo105.txt", err, sizeof err) != 0) {
-        CHECK(0, "load bo105: %s", err);
-        return CHECK_DONE();
-    }
+    if (load_vehicle(&v, "lut/vehicles/bo105.txt")) return CHECK_DONE();
     rotor_params rp = v.main;
     /* Shaft vertical at the CG for these tests: hub axes = body axes. */
     double up[3] = { 0, 0, -1 };

@@ -6,6 +6,7 @@
 ** at the tail, and the power against the torque.
 */
 #include "check.h"
+#include "fixture.h"
 #include "rotor.h"
 #include "vehicle.h"
 
@@ -18,11 +19,7 @@
 int main(void)
 {
     static struct vehicle v;
-    char err[512];
-    if (vehicle_load(&v, "lut/vehicles/bo105.txt", err, sizeof err) != 0) {
-        CHECK(0, "load bo105: %s", err);
-        return CHECK_DONE();
-    }
+    if (load_vehicle(&v, "lut/vehicles/bo105.txt")) return CHECK_DONE();
     const rotor_params *tr = &v.tail;
     CHECK(!tr->flapping, "tail rotor blades do not flap");
     rotor_inputs in;

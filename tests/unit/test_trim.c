@@ -5,6 +5,7 @@
 ** about 320 kW, tail rotor thrust about 1.2 kN).
 */
 #include "check.h"
+#include "fixture.h"
 #include "heli.h"
 #include "sim.h"
 #include "trim.h"
@@ -17,10 +18,7 @@ int main(void)
 {
     static struct vehicle v;
     char err[512];
-    if (vehicle_load(&v, "lut/vehicles/bo105.txt", err, sizeof err) != 0) {
-        CHECK(0, "load bo105: %s", err);
-        return CHECK_DONE();
-    }
+    if (load_vehicle(&v, "lut/vehicles/bo105.txt")) return CHECK_DONE();
     heli h;
     CHECK(heli_init(&h, &v, err, sizeof err) == 0, "heli_init");
     /* ISA sea level out of ground effect: the ground 1000 m below sea level. */

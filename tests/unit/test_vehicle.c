@@ -4,6 +4,7 @@
 ** error naming the file, the line and the key.
 */
 #include "check.h"
+#include "fixture.h"
 #include "vehicle.h"
 
 #include <math.h>
@@ -35,10 +36,7 @@ int main(void)
 {
     static struct vehicle v;
     char err[512];
-    if (vehicle_load(&v, "lut/vehicles/bo105.txt", err, sizeof err) != 0) {
-        CHECK(0, "load bo105: %s", err);
-        return CHECK_DONE();
-    }
+    if (load_vehicle(&v, "lut/vehicles/bo105.txt")) return CHECK_DONE();
     CHECK(strcmp(v.name, "Bo105") == 0, "name");
     CHECK_NEAR(v.mass, 2200, 0, "mass 2200 kg");
     CHECK_NEAR(v.main.radius, 4.91, 0, "rotor radius 4.91 m");

@@ -1,0 +1,19 @@
+/*
+** fixture.h: what the flight model's unit tests share (after check.h).
+*/
+#ifndef HFDM_FIXTURE_H
+#define HFDM_FIXTURE_H
+
+#include "check.h"
+#include "vehicle.h"
+
+/* Loads a vehicle file for a test: 0, or -1 after a failing check. */
+static __attribute__((unused)) int load_vehicle(struct vehicle *v, const char *file)
+{
+    char err[512];
+    if (vehicle_load(v, file, err, sizeof err) == 0) return 0;
+    CHECK(0, "load %s: %s", file, err);
+    return -1;
+}
+
+#endif
