@@ -6,8 +6,11 @@
 **
 ** Fills an in-memory table with 2 million (vx, vz, vh) samples spread like
 ** flight data (mostly forward flight, some hover, some descent near vortex
-** ring state), then runs each query below once per repetition, one after
-** the other, REPETITIONS times in this one process. Prints the median CPU
+** ring state), twice: in random order (each row independent: the look-up
+** tables are hit at random) and in time order (flights at 8 Hz whose speeds
+** vary smoothly, as a recorder's samples are stored), then runs each query
+** below once per repetition, one after the other, REPETITIONS times in this
+** one process. Prints the median CPU
 ** nanoseconds per row and the median ratio to the baseline of the same
 ** repetition, with the target beside it. The same samples also go through
 ** the model's functions directly (model/vrs.h, no SQL), in the same loop:
@@ -79,6 +82,24 @@ static void sample(uint64_t *state, double *vx, double *vz, double *vh)
     }
 }
 
+/* The same kinds of sample in time order: segments of a minute at 8 Hz, each
+** of one kind (same fractions as sample()), around a mean drawn as sample()
+** draws a point, with first-order random variations (time constant 6 s). */
+#define SEGMENT 480
+static void series_sample(uint64_t *state, int i, double seg[3], double *vx, double *vz, double *vh)
+{
+    const double a = 0.98, b = 0.199;   /* b = sqrt(1 - a^2) */
+    if (i % SEGMENT == 0) {
+        sample(state, &seg[0], &seg[1], &seg[2]);
+        *vx = seg[0];
+        *vz = seg[1];
+    } else {
+        *vx = seg[0] + a * (*vx - seg[0]) + b * 1.5 * gaussian(state);
+        *vz = seg[1] + a * (*vz - seg[1]) + b * 0.8 * gaussian(state);
+    }
+    *vh = seg[2];
+}
+
 /* The model alone over non-dimensional samples: a sum, so nothing is optimized away. */
 static double sum_margin(const double *x, const double *z, int n)
 {
@@ -110,17 +131,19 @@ static int fail(sqlite3 *db, const char *what)
     return 1;
 }
 
-/* The table, and the same samples divided by vh in x[], z[]. */
-static int fill(sqlite3 *db, double *x, double *z)
+/* The table t, and the same samples divided by vh in x[], z[]. */
+static int fill(sqlite3 *db, int in_time_order, double *x, double *z)
 {
     sqlite3_stmt *insert;
     uint64_t state = 2005; /* the year of Johnson's report */
-    if (sqlite3_exec(db, "CREATE TABLE t(vx REAL, vz REAL, vh REAL); BEGIN", NULL, NULL, NULL) ||
+    double seg[3], vx = 0, vz = 0, vh;
+    if (sqlite3_exec(db, "DROP TABLE IF EXISTS t; CREATE TABLE t(vx REAL, vz REAL, vh REAL); BEGIN",
+                     NULL, NULL, NULL) ||
         sqlite3_prepare_v2(db, "INSERT INTO t VALUES (?, ?, ?)", -1, &insert, NULL))
         return 1;
     for (int i = 0; i < N_ROWS; i++) {
-        double vx, vz, vh;
-        sample(&state, &vx, &vz, &vh);
+        if (in_time_order) series_sample(&state, i, seg, &vx, &vz, &vh);
+        else sample(&state, &vx, &vz, &vh);
         x[i] = fabs(vx) / vh;
         z[i] = vz / vh;
         sqlite3_bind_double(insert, 1, vx);
@@ -168,51 +191,22 @@ static double median(double *v, int n)
     return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
 }
 
-int main(int argc, char **argv)
+/* Fills t in one order, times every query and the model alone, prints. */
+static int bench_layout(sqlite3 *db, int in_time_order, double *x, double *z)
 {
-    const char *arg = argc > 1 ? argv[1] : "build";
-    struct stat st;
-    int is_dir = stat(arg, &st) == 0 && S_ISDIR(st.st_mode);
-    char *extension = sqlite3_mprintf(is_dir ? "%s/hfdm.so" : "%s", arg);
-    sqlite3 *db = NULL;
     sqlite3_stmt *stmt[N_QUERIES] = {0};
     double ns[N_QUERIES][REPETITIONS], ratio[N_QUERIES][REPETITIONS];
     sqlite3_int64 count[N_QUERIES];
     double direct_ns[N_DIRECT][REPETITIONS], direct_ratio[N_DIRECT][REPETITIONS];
     volatile double sink = 0;
-    double *x = malloc(N_ROWS * sizeof *x), *z = malloc(N_ROWS * sizeof *z);
-    char *err = NULL;
 
-    if (!extension || !x || !z || sqlite3_open(":memory:", &db) != SQLITE_OK) {
-        sqlite3_free(extension);
-        free(x);
-        free(z);
-        return fail(db, "cannot open a database");
-    }
-    sqlite3_db_config(db, SQLITE_DBCONFIG_ENABLE_LOAD_EXTENSION, 1, NULL);
-    if (sqlite3_load_extension(db, extension, NULL, &err) != SQLITE_OK) {
-        fprintf(stderr, "bench_vrs: cannot load %s: %s\n", extension, err ? err : "?");
-        sqlite3_free(err);
-        sqlite3_free(extension);
-        free(x);
-        free(z);
-        sqlite3_close(db);
-        return 1;
-    }
-    sqlite3_free(extension);
-    if (fill(db, x, z)) {
-        free(x);
-        free(z);
-        return fail(db, "cannot fill the table");
-    }
+    if (fill(db, in_time_order, x, z)) return fail(db, "cannot fill the table");
     for (size_t q = 0; q < N_QUERIES; q++) {
         char *sql = sqlite3_mprintf("SELECT count(*) FROM t WHERE %s", queries[q].where);
         int rc = sql ? sqlite3_prepare_v2(db, sql, -1, &stmt[q], NULL) : SQLITE_NOMEM;
         sqlite3_free(sql);
         if (rc != SQLITE_OK) {
             for (size_t k = 0; k < q; k++) sqlite3_finalize(stmt[k]);
-            free(x);
-            free(z);
             return fail(db, queries[q].where);
         }
     }
@@ -231,17 +225,18 @@ int main(int argc, char **argv)
         for (size_t d = 0; d < N_DIRECT; d++) direct_ratio[d][r] = direct_ns[d][r] / ns[0][r];
     }
 
-    printf("bench_vrs: %d rows of (vx, vz, vh), %d repetitions, medians; %s\n",
-           N_ROWS, REPETITIONS, sqlite3_libversion());
+    printf("bench_vrs: %d rows of (vx, vz, vh) %s, %d repetitions, medians; %s\n", N_ROWS,
+           in_time_order ? "in time order (flights at 8 Hz)" : "in random order", REPETITIONS,
+           sqlite3_libversion());
     printf("  %-36s %8s %7s %-12s %10s\n", "SELECT count(*) FROM t WHERE", "ns/row", "ratio",
            "target", "rows");
     for (size_t q = 0; q < N_QUERIES; q++) {
-        double t = median(ns[q], REPETITIONS), x = median(ratio[q], REPETITIONS);
+        double t = median(ns[q], REPETITIONS), m = median(ratio[q], REPETITIONS);
         char target[32] = "";
         if (queries[q].target > 0)
             snprintf(target, sizeof target, "%.1fx %s", queries[q].target,
-                     round(x * 100) / 100 <= queries[q].target ? "met" : "MISSED");
-        printf("  %-36s %8.1f %6.2fx %-12s %10lld\n", queries[q].label, t, x, target,
+                     round(m * 100) / 100 <= queries[q].target ? "met" : "MISSED");
+        printf("  %-36s %8.1f %6.2fx %-12s %10lld\n", queries[q].label, t, m, target,
                (long long)count[q]);
     }
     if (count[2] != count[3])
@@ -253,10 +248,36 @@ int main(int argc, char **argv)
         printf("  %-36s %8.1f %6.2fx\n", direct[d].label, median(direct_ns[d], REPETITIONS),
                median(direct_ratio[d], REPETITIONS));
     if (isnan(sink)) printf("  note: the model gave NaN for some samples\n");
-
     for (size_t q = 0; q < N_QUERIES; q++) sqlite3_finalize(stmt[q]);
-    sqlite3_close(db);
+    return 0;
+}
+
+int main(int argc, char **argv)
+{
+    const char *arg = argc > 1 ? argv[1] : "build";
+    struct stat st;
+    int is_dir = stat(arg, &st) == 0 && S_ISDIR(st.st_mode);
+    char *extension = sqlite3_mprintf(is_dir ? "%s/hfdm.so" : "%s", arg);
+    sqlite3 *db = NULL;
+    double *x = malloc(N_ROWS * sizeof *x), *z = malloc(N_ROWS * sizeof *z);
+    char *err = NULL;
+    int rc = 1;
+
+    if (extension && x && z && sqlite3_open(":memory:", &db) == SQLITE_OK) {
+        sqlite3_db_config(db, SQLITE_DBCONFIG_ENABLE_LOAD_EXTENSION, 1, NULL);
+        if (sqlite3_load_extension(db, extension, NULL, &err) != SQLITE_OK) {
+            fprintf(stderr, "bench_vrs: cannot load %s: %s\n", extension, err ? err : "?");
+            sqlite3_free(err);
+            sqlite3_close(db);
+        } else {
+            rc = bench_layout(db, 0, x, z) || bench_layout(db, 1, x, z);
+            if (!rc) sqlite3_close(db);   /* fail() closes it otherwise */
+        }
+    } else {
+        fail(db, "cannot open a database");
+    }
+    sqlite3_free(extension);
     free(x);
     free(z);
-    return 0;
+    return rc;
 }
