@@ -120,40 +120,75 @@ static int cmp_double(const void *a, const void *b)
     return x < y ? -1 : x > y;
 }
 
-/* The sorted distinct values of x[0..n) with stride; 0 or SQLITE_NOMEM. */
-static int axis_from(axis *a, const double *x, long n, int stride)
+/* An axis of the m values v (taken over): cell widths, uniformity. */
+static int axis_set(axis *a, double *v, int m)
 {
-    a->v = sqlite3_malloc64(sizeof *a->v * (sqlite3_uint64)(n ? n : 1));
-    if (!a->v) return SQLITE_NOMEM;
-    for (long r = 0; r < n; r++) a->v[r] = x[r * stride];
-    qsort(a->v, (size_t)n, sizeof *a->v, cmp_double);
-    int m = 0;
-    for (long r = 0; r < n; r++)
-        if (m == 0 || a->v[r] != a->v[m - 1]) a->v[m++] = a->v[r];
+    a->v = v;
     a->n = m;
     a->uniform = 0;
-    a->inv_dv = sqlite3_malloc64(sizeof *a->inv_dv * (sqlite3_uint64)m);
+    a->inv_dv = sqlite3_malloc64(sizeof *a->inv_dv * (sqlite3_uint64)(m ? m : 1));
     if (!a->inv_dv) return SQLITE_NOMEM;
-    for (int i = 0; i + 1 < m; i++) a->inv_dv[i] = 1 / (a->v[i + 1] - a->v[i]);
+    for (int i = 0; i + 1 < m; i++) a->inv_dv[i] = 1 / (v[i + 1] - v[i]);
     if (m >= 2) {
-        double h = (a->v[m - 1] - a->v[0]) / (m - 1), tol = 1e-9 * h;
+        double h = (v[m - 1] - v[0]) / (m - 1), tol = 1e-9 * h;
         a->uniform = 1;
         for (int i = 1; i < m && a->uniform; i++)
-            a->uniform = fabs(a->v[i] - (a->v[0] + i * h)) <= tol;
+            a->uniform = fabs(v[i] - (v[0] + i * h)) <= tol;
         a->inv_h = 1 / h;
     }
     return SQLITE_OK;
 }
 
-static int intern_cause(boundary *b, const unsigned char *text)
+/* The number of distinct values of x[0..n) with stride (for a message). */
+static int count_distinct(const double *x, long n, int stride, int *out)
+{
+    double *v = sqlite3_malloc64(sizeof *v * (sqlite3_uint64)(n ? n : 1));
+    if (!v) return SQLITE_NOMEM;
+    for (long r = 0; r < n; r++) v[r] = x[r * stride];
+    qsort(v, (size_t)n, sizeof *v, cmp_double);
+    int m = 0;
+    for (long r = 0; r < n; r++) m += r == 0 || v[r] != v[r - 1];
+    sqlite3_free(v);
+    *out = m;
+    return SQLITE_OK;
+}
+
+/* The axes of rows sorted by coll, cyc, ped, read off the lexicographic
+** order: 1 if the rows are exactly the product of increasing axes, else 0
+** (or -1 out of memory). */
+static int grid_axes(boundary *b, const double *rows, long n)
+{
+    long nj = 1, nij = 1;
+    while (nj < n && rows[7 * nj] == rows[0] && rows[7 * nj + 1] == rows[1]) nj++;
+    while (nij < n && rows[7 * nij] == rows[0]) nij++;
+    if (n == 0 || nij % nj || n % nij) return 0;
+    long len[3] = {n / nij, nij / nj, nj}, step[3] = {nij, nj, 1};
+    for (int a = 0; a < 3; a++) {
+        double *v = sqlite3_malloc64(sizeof *v * (sqlite3_uint64)len[a]);
+        if (!v) return -1;
+        for (long i = 0; i < len[a]; i++) v[i] = rows[7 * i * step[a] + a];
+        if (axis_set(&b->ax[a], v, (int)len[a])) return -1;
+        for (long i = 1; i < len[a]; i++)
+            if (!(v[i] > v[i - 1])) return 0;
+    }
+    for (long r = 0; r < n; r++)
+        if (rows[7 * r] != b->ax[0].v[r / nij] || rows[7 * r + 1] != b->ax[1].v[(r / nj) % len[1]]
+            || rows[7 * r + 2] != b->ax[2].v[r % nj])
+            return 0;
+    return 1;
+}
+
+/* Index of text in a table of at most 256 names (0 stands for NULL, and for
+** names beyond the 255th); -1 when out of memory. */
+static int intern_cause(char **names, int *n, const unsigned char *text)
 {
     if (!text) return 0;
-    if (b->n_causes == 0) b->n_causes = 1;     /* 0 stands for NULL */
-    for (int c = 1; c < b->n_causes; c++)
-        if (strcmp(b->causes[c], (const char *)text) == 0) return c;
-    if (b->n_causes == 256) return 0;
-    b->causes[b->n_causes] = sqlite3_mprintf("%s", text);
-    return b->causes[b->n_causes] ? b->n_causes++ : -1;
+    if (*n == 0) *n = 1;
+    for (int c = *n - 1; c >= 1; c--)       /* newest first: causes come in runs */
+        if (strcmp(names[c], (const char *)text) == 0) return c;
+    if (*n == 256) return 0;
+    names[*n] = sqlite3_mprintf("%s", text);
+    return names[*n] ? (*n)++ : -1;
 }
 
 /* Nodal gradient of ttc along one axis (central, one-sided at the edges). */
@@ -170,23 +205,21 @@ static double nodal_slope(const boundary *b, int axis_no, int k, int i, int j)
 
 /* Builds one sweep's grid from its rows, sorted by coll, cyc, ped; rows hold
 ** 7 numbers each: coll, cyc, ped, ttc, max_roll, max_roll_rate, max_yaw_rate. */
-static int boundary_build(boundary *b, const double *rows, const unsigned char **causes,
+static int boundary_build(boundary *b, const double *rows, const unsigned char *causes,
                           long n)
 {
-    for (int a = 0; a < 3; a++)
-        if (axis_from(&b->ax[a], rows + a, n, 7)) return SQLITE_NOMEM;
-    int nk = b->ax[0].n, ni = b->ax[1].n, nj = b->ax[2].n;
-    int rect = (long)nk * ni * nj == n;
-    for (long r = 0; rect && r < n; r++)
-        rect = rows[7 * r] == b->ax[0].v[r / ((long)ni * nj)]
-            && rows[7 * r + 1] == b->ax[1].v[(r / nj) % ni]
-            && rows[7 * r + 2] == b->ax[2].v[r % nj];
+    int rect = grid_axes(b, rows, n);
+    if (rect < 0) return SQLITE_NOMEM;
     if (!rect) {
+        int m[3];
+        for (int a = 0; a < 3; a++)
+            if (count_distinct(rows + a, n, 7, &m[a])) return SQLITE_NOMEM;
         b->error = sqlite3_mprintf("the grid of '%s' in rollover_boundary is not rectangular "
                                    "(%lld points for %d x %d x %d axis values)",
-                                   b->sweep, (long long)n, nk, ni, nj);
+                                   b->sweep, (long long)n, m[0], m[1], m[2]);
         return b->error ? SQLITE_OK : SQLITE_NOMEM;
     }
+    int nk = b->ax[0].n, ni = b->ax[1].n, nj = b->ax[2].n;
     for (int q = 0; q < Q_COUNT; q++) {
         b->q[q] = sqlite3_malloc64(sizeof(double) * (sqlite3_uint64)n);
         if (!b->q[q]) return SQLITE_NOMEM;
@@ -195,9 +228,7 @@ static int boundary_build(boundary *b, const double *rows, const unsigned char *
     if (!b->cause) return SQLITE_NOMEM;
     for (long r = 0; r < n; r++) {
         for (int q = Q_TTC; q <= Q_YAW_RATE; q++) b->q[q][r] = rows[7 * r + 3 + q];
-        int c = intern_cause(b, causes[r]);
-        if (c < 0) return SQLITE_NOMEM;
-        b->cause[r] = (unsigned char)c;
+        b->cause[r] = causes[r];
     }
     for (int k = 0; k < nk; k++)
         for (int i = 0; i < ni; i++)
@@ -217,13 +248,16 @@ static double column_or_nan(sqlite3_stmt *st, int c)
 /* Rows of the current sweep, collected before its grid is built. */
 typedef struct {
     double *rows;
-    const unsigned char **causes;   /* owned copies */
+    unsigned char *causes;          /* indices into names */
     long n, cap;
+    char *names[256];
+    int n_names;
 } row_buffer;
 
 static void rows_reset(row_buffer *rb)
 {
-    for (long r = 0; r < rb->n; r++) sqlite3_free((void *)rb->causes[r]);
+    for (int c = 1; c < rb->n_names; c++) sqlite3_free(rb->names[c]);
+    rb->n_names = 0;
     rb->n = 0;
 }
 
@@ -233,8 +267,7 @@ static int rows_add(row_buffer *rb, sqlite3_stmt *st)
         long cap = rb->cap ? 2 * rb->cap : 1024;
         double *rows = sqlite3_realloc64(rb->rows, sizeof(double) * 7 * (sqlite3_uint64)cap);
         if (rows) rb->rows = rows;
-        const unsigned char **c = sqlite3_realloc64((void *)rb->causes,
-                                                    sizeof *c * (sqlite3_uint64)cap);
+        unsigned char *c = sqlite3_realloc64(rb->causes, (sqlite3_uint64)cap);
         if (c) rb->causes = c;
         if (!rows || !c) return SQLITE_NOMEM;
         rb->cap = cap;
@@ -242,10 +275,9 @@ static int rows_add(row_buffer *rb, sqlite3_stmt *st)
     double *row = rb->rows + 7 * rb->n;
     for (int c = 0; c < 3; c++) row[c] = column_or_nan(st, 2 + c);
     for (int c = 0; c < 4; c++) row[3 + c] = column_or_nan(st, 5 + c);
-    const unsigned char *cause = sqlite3_column_text(st, 9);
-    rb->causes[rb->n] = cause ? (const unsigned char *)sqlite3_mprintf("%s", cause) : NULL;
-    if (cause && !rb->causes[rb->n]) return SQLITE_NOMEM;
-    rb->n++;
+    int id = intern_cause(rb->names, &rb->n_names, sqlite3_column_text(st, 9));
+    if (id < 0) return SQLITE_NOMEM;
+    rb->causes[rb->n++] = (unsigned char)id;
     return SQLITE_OK;
 }
 
@@ -260,6 +292,9 @@ static int finish_sweep(rollover_cache *c, row_buffer *rb, const char *sweep,
     b->sweep = sqlite3_mprintf("%s", sweep);
     b->vehicle = sqlite3_mprintf("%s", vehicle);
     if (!b->sweep || !b->vehicle) return SQLITE_NOMEM;
+    memcpy(b->causes, rb->names, sizeof b->causes);     /* the names move over */
+    b->n_causes = rb->n_names;
+    rb->n_names = 0;
     int rc = boundary_build(b, rb->rows, rb->causes, rb->n);
     rows_reset(rb);
     return rc;
@@ -283,7 +318,8 @@ static int cache_load(rollover_cache *c, sqlite3 *db)
             : sqlite3_mprintf("cannot read rollover_boundary: %s", msg);
         return c->error ? SQLITE_OK : SQLITE_NOMEM;
     }
-    row_buffer rb = {NULL, NULL, 0, 0};
+    row_buffer rb;
+    memset(&rb, 0, sizeof rb);
     char *sweep = NULL, *vehicle = NULL;
     while (rc == SQLITE_OK && (rc = sqlite3_step(st)) == SQLITE_ROW) {
         const char *s = (const char *)sqlite3_column_text(st, 0);
@@ -308,7 +344,7 @@ static int cache_load(rollover_cache *c, sqlite3 *db)
     sqlite3_finalize(st);
     rows_reset(&rb);
     sqlite3_free(rb.rows);
-    sqlite3_free((void *)rb.causes);
+    sqlite3_free(rb.causes);
     sqlite3_free(sweep);
     sqlite3_free(vehicle);
     if (rc == SQLITE_OK) c->loaded = 1;
