@@ -220,4 +220,21 @@ fi
 check "plot of an unknown vehicle fails clearly" test $rc = 1
 check "... naming it" grep -q "no sweep of vehicle or sweep 'nosuch'" "$T/err"
 
+# The tool itself, once it is built with the flight model (model/rollover.c):
+# a tiny sweep at rest, where the model trims, must be complete and the same
+# for any --jobs.
+REAL=$B/hfdm-sweep
+if "$REAL" --help >/dev/null 2>&1; then
+    R=(--vehicle bo105 --taxi-speed 0 --coll 30 --cyc -60:60:3 --ped -60:60:3 --quiet)
+    "$REAL" --db "$T/real1.db" "${R[@]}" --jobs 1; rc=$?
+    ok $rc "the flight-model tool runs a 3 x 3 sweep"
+    check "... with every point done" test "$(q "$T/real1.db" "SELECT count(*) || ' ' || sum(status = 'ok') FROM rollover_boundary")" = "9 9"
+    check "... the neutral point reaching no limit" test "$(q "$T/real1.db" "SELECT cause || ' ' || ttc FROM rollover_boundary WHERE cyc = 0 AND ped = 0")" = "none 10.0"
+    check "... and the vehicle file's checksum recorded" grep -q "bo105.txt fnv1a" <<<"$(q "$T/real1.db" "SELECT model_version FROM rollover_sweep")"
+    "$REAL" --db "$T/real2.db" "${R[@]}" --jobs 2
+    check "the flight model gives the same table with --jobs 2" test "$(differ "$T/real1.db" "$T/real2.db")" = 0
+else
+    echo "ok - flight-model sweep # SKIP $REAL is built without model/rollover.c (not merged yet)"
+fi
+
 exit $((fails > 0))
