@@ -7,6 +7,7 @@
 */
 #include <getopt.h>
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -74,11 +75,14 @@ static const char usage_text[] =
 "roll limit was reached) for each collective C of each sweep (only those of\n"
 "vehicle or sweep V with --vehicle).\n";
 
-static void usage_error(const char *fmt, const char *a, const char *b)
+static void __attribute__((format(printf, 1, 2))) usage_error(const char *fmt, ...)
 {
+    va_list ap;
+    va_start(ap, fmt);
     fprintf(stderr, "hfdm-sweep: ");
-    fprintf(stderr, fmt, a, b);
+    vfprintf(stderr, fmt, ap);
     fprintf(stderr, " (see hfdm-sweep --help)\n");
+    va_end(ap);
 }
 
 static int parse_double(const char *opt, const char *s, double *out)
@@ -97,8 +101,7 @@ static int parse_int(const char *opt, const char *s, int lo, int hi, int *out)
     char *end;
     long v = strtol(s, &end, 10);
     if (end == s || *end || v < lo || v > hi) {
-        fprintf(stderr, "hfdm-sweep: %s: '%s' is not a whole number from %d to %d "
-                "(see hfdm-sweep --help)\n", opt, s, lo, hi);
+        usage_error("%s: '%s' is not a whole number from %d to %d", opt, s, lo, hi);
         return -1;
     }
     *out = (int)v;
@@ -146,7 +149,7 @@ static int parse_shard(const char *s, int *k, int *n)
 {
     char tail;
     if (sscanf(s, "%d/%d%c", k, n, &tail) != 2 || *n < 1 || *k < 1 || *k > *n) {
-        usage_error("--shard: '%s' is not K/N with 1 <= K <= N%s", s, "");
+        usage_error("--shard: '%s' is not K/N with 1 <= K <= N", s);
         return -1;
     }
     if (*n == 1) *k = *n = 0;
@@ -220,14 +223,14 @@ static int parse_run(int argc, char **argv, const sweep_model *m, sweep_def *d,
     }
     if (bad) return -1;
     if (optind < argc) {
-        usage_error("unexpected argument '%s'%s", argv[optind], "");
+        usage_error("unexpected argument '%s'", argv[optind]);
         return -1;
     }
     const char *missing = !o->db_path ? "--db" : !d->vehicle[0] ? "--vehicle"
                         : isnan(d->taxi_speed) ? "--taxi-speed" : !d->coll.n ? "--coll"
                         : !d->cyc.n ? "--cyc" : !d->ped.n ? "--ped" : NULL;
     if (missing) {
-        usage_error("%s is required%s", missing, "");
+        usage_error("%s is required", missing);
         return -1;
     }
     snprintf(d->sweep, sizeof d->sweep, "%s", sweep ? sweep : d->vehicle);
@@ -241,7 +244,7 @@ static int parse_run(int argc, char **argv, const sweep_model *m, sweep_def *d,
         : !(d->slide_limit_mps > 0) ? "--slide-limit must be positive"
         : !(o->commit_s > 0) ? "--commit-interval must be positive" : NULL;
     if (wrong) {
-        usage_error("%s%s", wrong, "");
+        usage_error("%s", wrong);
         return -1;
     }
     return 0;
