@@ -164,7 +164,11 @@ static int write_batch(sweep_writer *w, const point_result *q, long n, char *err
 {
     const sweep_def *d = w->d;
     int rc = sqlite3_exec(w->db, "BEGIN IMMEDIATE", NULL, NULL, NULL);
-    long added = 0;
+    if ((rc & 0xff) == SQLITE_BUSY) {     /* nothing written: the caller may retry */
+        sweep_db_error(w->db, rc, w->o->db_path, w->o->busy_ms, "write results", err, errlen);
+        return 1;
+    }
+    long added = 0, failed = 0;
     for (long b = 0; rc == SQLITE_OK && b < n; b++) {
         const rollover_result *r = &q[b].r;
         int k, i, j, ok = r->status == ROLLOVER_OK;
@@ -191,7 +195,7 @@ static int write_batch(sweep_writer *w, const point_result *q, long n, char *err
         rc = sqlite3_step(st);
         rc = rc == SQLITE_DONE ? SQLITE_OK : rc;
         added += sqlite3_changes(w->db);
-        w->failed += !ok;
+        failed += !ok;
         sqlite3_reset(st);
     }
     double t = now_s();
@@ -213,6 +217,7 @@ static int write_batch(sweep_writer *w, const point_result *q, long n, char *err
         return -1;
     }
     w->written += n;
+    w->failed += failed;
     w->last_commit = t;
     return 0;
 }
@@ -344,28 +349,46 @@ static long *missing_points(sqlite3 *db, const sweep_def *d, long *n_missing, lo
     return pending;
 }
 
-/* The writer's loop: until the workers are done and the queue is empty. */
+/* The writer's loop: until the workers are done and everything is written. A
+** write lock held by another connection past the busy timeout does not stop
+** the sweep: the results wait and the write is tried again (at the end, ten
+** more busy timeouts before giving up). */
 static int write_results(sweep_shared *sh, sweep_writer *w, long done0, long total,
                          char *err, size_t errlen)
 {
     const sweep_options *o = w->o;
     double start = now_s(), last_draw = 0;
-    point_result *batch = NULL;
-    long batch_cap = 0;
-    int rc = 0;
+    point_result *held = NULL;      /* taken from the queue, not yet committed */
+    long n_held = 0, held_cap = 0;
+    int rc = 0, busy = 0;
     pthread_mutex_lock(&sh->mu);
     for (;;) {
         int finished = sh->running == 0;
-        if (sh->q_len && (finished || sh->q_len >= o->batch
-                          || now_s() - w->last_commit >= o->commit_s)) {
-            point_result *q = sh->queue;
-            long n = sh->q_len, cap = sh->q_cap;
-            sh->queue = batch, sh->q_cap = batch_cap, sh->q_len = 0;
-            batch = q, batch_cap = cap;
+        long waiting = sh->q_len + n_held;
+        if (waiting && (finished || waiting >= o->batch
+                        || now_s() - w->last_commit >= o->commit_s)) {
+            if (n_held + sh->q_len > held_cap) {
+                long cap = 2 * (n_held + sh->q_len);
+                point_result *h = realloc(held, sizeof *h * (size_t)cap);
+                if (!h) { snprintf(err, errlen, "out of memory"); rc = -1; sh->stop = 1; break; }
+                held = h, held_cap = cap;
+            }
+            memcpy(held + n_held, sh->queue, sizeof *held * (size_t)sh->q_len);
+            n_held += sh->q_len;
+            sh->q_len = 0;
             pthread_mutex_unlock(&sh->mu);
-            rc = write_batch(w, batch, n, err, errlen);
+            rc = write_batch(w, held, n_held, err, errlen);
             pthread_mutex_lock(&sh->mu);
-            if (rc) { sh->stop = 1; break; }
+            if (rc == 0) {
+                n_held = 0;
+                busy = 0;
+            } else if (rc > 0 && !(finished && ++busy > 10)) {
+                rc = 0;                     /* locked by another writer: try again later */
+                w->last_commit = now_s();
+            } else {
+                sh->stop = 1;
+                break;
+            }
             continue;
         }
         if (finished) break;
@@ -381,9 +404,13 @@ static int write_results(sweep_shared *sh, sweep_writer *w, long done0, long tot
         if (interrupted && !sh->stop) sh->stop = 1;
     }
     pthread_mutex_unlock(&sh->mu);
-    free(batch);
-    if (o->progress && rc == 0)
+    free(held);
+    if (o->progress && rc == 0) {
         draw_progress(done0 + w->written, total, now_s() - start, w->written, 1);
+        if (w->failed)
+            fprintf(stderr, "hfdm-sweep: %ld points failed (status 'failed' in "
+                    "rollover_boundary)\n", w->failed);
+    }
     return rc;
 }
 

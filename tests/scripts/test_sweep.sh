@@ -172,6 +172,21 @@ check "a finished sweep needs no lock" test $rc = 0
 wait $lock_pid
 check "... and the database is as it was" test "$(sum "$T/ref.db")" = "$before"
 
+# A lock taken by another writer while the sweep runs delays the writes only.
+cp "$T/ref.db" "$T/busy.db"
+HFDM_DOUBLE_SPIN_US=3000 "$SWEEP" --db "$T/busy.db" --sweep busy "${A[@]}" --jobs 2 \
+    --busy-timeout 100 --commit-interval 0.05 2>"$T/err" & sweep_pid=$!
+sleep 0.2
+/usr/bin/python3 -c '
+import sqlite3, sys, time
+db = sqlite3.connect(sys.argv[1], isolation_level=None, timeout=10)
+db.execute("BEGIN IMMEDIATE")
+time.sleep(0.6)
+db.execute("ROLLBACK")' "$T/busy.db"
+wait $sweep_pid; rc=$?
+check "a sweep outlives a write lock held longer than its busy timeout" test $rc = 0
+check "... and its table equals a clean run's" test "$(sqlite3 "$T/busy.db" "ATTACH '$T/ref.db' AS o; SELECT count(*) FROM (SELECT coll, cyc, ped, ttc, cause, status FROM rollover_boundary WHERE sweep = 'busy' EXCEPT SELECT coll, cyc, ped, ttc, cause, status FROM o.rollover_boundary WHERE sweep = 'bo105') UNION ALL SELECT count(*) = $N FROM rollover_boundary WHERE sweep = 'busy'")" = $'0\n1'
+
 # A read-only database: a clear error, nothing changed (a file: URI, since
 # root may write a file without write permission).
 "$SWEEP" --db "file:$T/ref.db?mode=ro" --sweep new "${A[@]}" 2>"$T/err"; rc=$?
