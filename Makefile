@@ -69,6 +69,7 @@ $(B)/gen/%_sql.h: sql/%.sql
 	{ od -An -v -tx1 $< | sed 's/ \([0-9a-f][0-9a-f]\)/0x\1,/g'; echo 0x00; } > $@.tmp && mv $@.tmp $@
 
 $(B)/hfdm-import: $(B)/gen/schema_sql.h
+$(B)/hfdm-sweep $(B)/tests/hfdm-sweep-double: $(B)/gen/rollover_sql.h
 
 $(B)/hfdm.so: $(EXT_OBJ) $(B)/libhfdm_model.a
 	$(CC) $(ALL_CFLAGS) -shared $(EXT_OBJ) $(B)/libhfdm_model.a -o $@ $(LIBS)
@@ -80,7 +81,7 @@ $(B)/hfdm-%: tools/hfdm-%.c $(TOOL_OBJ) $(B)/libhfdm_model.a
 # A tool built against a tests-only double of a model interface (tests/double/).
 $(B)/tests/hfdm-%: tests/double/hfdm-%.c $(TOOL_OBJ) $(wildcard tools/*.h) $(wildcard model/*.h)
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) -Itools $< $(TOOL_OBJ) -o $@ -lsqlite3 $(LIBS) -lpthread
+	$(CC) $(ALL_CFLAGS) -Itools -I$(B)/gen $< $(TOOL_OBJ) -o $@ -lsqlite3 $(LIBS) -lpthread
 
 $(B)/tests/%: tests/unit/%.c tests/unit/check.h $(B)/libhfdm_model.a
 	@mkdir -p $(@D)

@@ -16,8 +16,12 @@
 
 #include "sweep.h"
 
-#if __has_include("vehicle.h") && __has_include("../model/rollover.c")
 #include "vehicle.h"
+
+/* sql/rollover.sql, embedded at build time. */
+static const char rollover_schema[] = {
+#include "rollover_sql.h"
+};
 
 /* NAME is a path (it has a '/' or ends in .txt) or a vehicle of lut/vehicles,
 ** looked up in $HFDM_LUT/vehicles, next to the executable (../lut/vehicles,
@@ -83,21 +87,10 @@ static const sweep_model flight_model = {
     load_vehicle, free_vehicle, describe_vehicle,
     rollover_case_new, rollover_run, rollover_case_free,
     rollover_cause_name, rollover_default_limits,
+    rollover_schema,
 };
 
 int main(int argc, char **argv)
 {
     return sweep_main(argc, argv, &flight_model);
 }
-
-#else
-/* Until model/vehicle.h and model/rollover.c (branch model) are merged. */
-int main(int argc, char **argv)
-{
-    (void)argc;
-    (void)argv;
-    fprintf(stderr, "hfdm-sweep: built without the flight model (model/vehicle.h and "
-            "model/rollover.c are not there yet)\n");
-    return 1;
-}
-#endif

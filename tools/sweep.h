@@ -34,6 +34,7 @@ typedef struct {
     void (*case_free)(rollover_case *c);
     const char *(*cause_name)(int cause);
     void (*default_limits)(rollover_limits *lim);
+    const char *schema_sql;    /* sql/rollover.sql, embedded by the tool at build time */
 } sweep_model;
 
 /* One axis of the grid, strictly increasing. */
@@ -70,10 +71,9 @@ void sweep_format_double(char *buf, size_t n, double x);   /* shortest round tri
 void sweep_def_free(sweep_def *d);
 
 /* sweep_db.c */
-extern const char sweep_schema_sql[];
 int sweep_db_open(sqlite3 **db, const char *path, int readonly, int busy_ms,
                   char *err, size_t errlen);
-int sweep_db_schema(sqlite3 *db, char *err, size_t errlen);
+int sweep_db_schema(sqlite3 *db, const char *schema_sql, char *err, size_t errlen);
 /* Reads the definition of a stored sweep: 1 found, 0 absent, -1 error. */
 int sweep_def_load(sqlite3 *db, const char *schema, const char *sweep, sweep_def *d,
                    char *err, size_t errlen);
@@ -100,7 +100,7 @@ typedef struct {
 int sweep_run(const sweep_model *m, sweep_def *d, const sweep_options *o);
 
 /* sweep_merge.c, sweep_plot.c, sweep_main.c */
-int sweep_merge(int argc, char **argv, int busy_ms);
+int sweep_merge(int argc, char **argv, int busy_ms, const char *schema_sql);
 int sweep_plot(int argc, char **argv);
 int sweep_main(int argc, char **argv, const sweep_model *m);
 

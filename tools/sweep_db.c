@@ -1,30 +1,14 @@
 /*
 ** sweep_db.c: the sweep's database: schema, stored definition, errors.
 **
-** The schema is sql/rollover.sql (documented there); tests/scripts/
-** test_sweep.sh checks that the two agree column by column.
+** The schema is sql/rollover.sql (documented there), embedded in the tool at
+** build time; tables that exist already must have its columns.
 */
 #include <stdio.h>
 #include <string.h>
 #include <time.h>
 
 #include "sweep.h"
-
-const char sweep_schema_sql[] =
-    "CREATE TABLE IF NOT EXISTS rollover_sweep (\n"
-    "    sweep TEXT PRIMARY KEY, vehicle TEXT NOT NULL, taxi_speed_mps REAL NOT NULL,\n"
-    "    t_apply_s REAL NOT NULL, t_end_s REAL NOT NULL, roll_limit_deg REAL NOT NULL,\n"
-    "    roll_rate_limit_dps REAL NOT NULL, yaw_rate_limit_dps REAL NOT NULL,\n"
-    "    slide_limit_mps REAL NOT NULL, coll_grid TEXT NOT NULL, cyc_grid TEXT NOT NULL,\n"
-    "    ped_grid TEXT NOT NULL, shard TEXT, points_total INTEGER NOT NULL,\n"
-    "    points_done INTEGER NOT NULL, model_version TEXT NOT NULL, created TEXT NOT NULL,\n"
-    "    updated TEXT NOT NULL, run_time_s REAL NOT NULL);\n"
-    "CREATE TABLE IF NOT EXISTS rollover_boundary (\n"
-    "    sweep TEXT NOT NULL REFERENCES rollover_sweep(sweep), vehicle TEXT NOT NULL,\n"
-    "    coll REAL NOT NULL, cyc REAL NOT NULL, ped REAL NOT NULL, ttc REAL, cause TEXT,\n"
-    "    max_roll_deg REAL, max_roll_rate_dps REAL, max_yaw_rate_dps REAL,\n"
-    "    status TEXT NOT NULL CHECK (status IN ('ok', 'failed')), message TEXT,\n"
-    "    PRIMARY KEY (sweep, coll, cyc, ped)) WITHOUT ROWID;\n";
 
 void sweep_utc_now(char *buf, size_t n)
 {
@@ -99,7 +83,7 @@ static int check_columns(sqlite3 *db, const char *table, const char *const *cols
     return rc;
 }
 
-int sweep_db_schema(sqlite3 *db, char *err, size_t errlen)
+int sweep_db_schema(sqlite3 *db, const char *schema_sql, char *err, size_t errlen)
 {
     static const char *const sweep_cols[] = {
         "sweep", "vehicle", "taxi_speed_mps", "t_apply_s", "t_end_s", "roll_limit_deg",
@@ -110,7 +94,7 @@ int sweep_db_schema(sqlite3 *db, char *err, size_t errlen)
         "sweep", "vehicle", "coll", "cyc", "ped", "ttc", "cause", "max_roll_deg",
         "max_roll_rate_dps", "max_yaw_rate_dps", "status", "message", NULL};
     char *msg = NULL;
-    if (sqlite3_exec(db, sweep_schema_sql, NULL, NULL, &msg) != SQLITE_OK) {
+    if (sqlite3_exec(db, schema_sql, NULL, NULL, &msg) != SQLITE_OK) {
         snprintf(err, errlen, "%s", msg ? msg : sqlite3_errmsg(db));
         sqlite3_free(msg);
         return -1;

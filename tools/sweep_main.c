@@ -252,7 +252,7 @@ static int parse_run(int argc, char **argv, const sweep_model *m, sweep_def *d,
 
 int sweep_main(int argc, char **argv, const sweep_model *m)
 {
-    if (argc >= 2 && strcmp(argv[1], "merge") == 0) return sweep_merge(argc - 1, argv + 1, 5000);
+    if (argc >= 2 && strcmp(argv[1], "merge") == 0) return sweep_merge(argc - 1, argv + 1, 5000, m->schema_sql);
     if (argc >= 2 && strcmp(argv[1], "plot") == 0) return sweep_plot(argc - 1, argv + 1);
     if (argc >= 2 && strcmp(argv[1], "run") == 0) argc--, argv++;
     if (argc < 2) {

@@ -135,7 +135,7 @@ static int merge_shard(sqlite3 *out, const char *out_path, const char *path, int
     return rc == SQLITE_DONE && n > 0 ? 0 : -1;
 }
 
-int sweep_merge(int argc, char **argv, int busy_ms)
+int sweep_merge(int argc, char **argv, int busy_ms, const char *schema_sql)
 {
     if (argc >= 2 && strcmp(argv[1], "--help") == 0) {
         puts("usage: hfdm-sweep merge OUT.db SHARD.db...  (see hfdm-sweep --help)");
@@ -158,7 +158,7 @@ int sweep_merge(int argc, char **argv, int busy_ms)
     int rc = sqlite3_exec(out, "BEGIN IMMEDIATE", NULL, NULL, NULL);
     if (rc != SQLITE_OK)
         sweep_db_error(out, rc, out_path, busy_ms, "start a transaction", err, sizeof err);
-    else if (sweep_db_schema(out, err, sizeof err))
+    else if (sweep_db_schema(out, schema_sql, err, sizeof err))
         rc = SQLITE_ERROR;
     for (int s = 2; rc == SQLITE_OK && s < argc; s++)
         if (strcmp(argv[s], out_path) == 0 || merge_shard(out, out_path, argv[s], busy_ms,

@@ -260,7 +260,8 @@ static int already_recorded(sqlite3 *db, const sweep_def *d, const sweep_options
 
 /* Open, check or record the definition, switch to WAL: the database is left as
 ** it was when anything here fails. */
-static int prepare_db(sqlite3 **db, const sweep_def *d, const sweep_options *o, char *err,
+static int prepare_db(sqlite3 **db, const sweep_model *m, const sweep_def *d,
+                      const sweep_options *o, char *err,
                       size_t errlen)
 {
     if (sweep_db_open(db, o->db_path, 0, o->busy_ms, err, errlen)) return -1;
@@ -274,7 +275,7 @@ static int prepare_db(sqlite3 **db, const sweep_def *d, const sweep_options *o, 
     sweep_def stored;
     char why[400] = "";
     int found = -1;
-    if (sweep_db_schema(*db, why, sizeof why) == 0)
+    if (sweep_db_schema(*db, m->schema_sql, why, sizeof why) == 0)
         found = sweep_def_load(*db, "main", d->sweep, &stored, why, sizeof why);
     if (found == 1) {
         if (sweep_def_compare(&stored, d, 0, o->db_path, "this run", why, sizeof why))
@@ -492,7 +493,7 @@ int sweep_run(const sweep_model *m, sweep_def *d, const sweep_options *o)
     if (desc[0]) snprintf(d->model_version + used, sizeof d->model_version - used, "; %s", desc);
     long n_done = 0, *pending = NULL;
     int status = 1;
-    if (prepare_db(&w.db, d, o, err, sizeof err) == 0)
+    if (prepare_db(&w.db, m, d, o, err, sizeof err) == 0)
         pending = missing_points(w.db, d, &sh.n_pending, &n_done, err, sizeof err);
     sh.pending = pending;
     if (pending && sh.n_pending == 0) {

@@ -1,7 +1,7 @@
 /*
 ** bench_rollover.c: cost of the rollover boundary look-ups and sweep throughput.
 **
-**   build/bench/bench_rollover [BUILD_DIR]     (default build)
+**   build/bench/bench_rollover [BUILD/hfdm.so]   (make bench; HFDM_BUILD=BUILD)
 **
 ** 1. Per row, rollover_ttc(cyc, ped, coll) against the plain scan
 **    SELECT count(*) FROM t WHERE cyc + ped + coll < 0 over the same rows,
@@ -20,6 +20,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -161,8 +162,10 @@ static void lookup_bench(const char *ext)
                ratio[1][track] / ratio[0][track]);
 }
 
-/* Runs one sweep from scratch; runs per second, and the failed points. */
-static double sweep_rate(const char *tool, const char *env, int jobs, int points, long *failed)
+/* Runs one sweep from scratch; runs per second, the failed points and the
+** CPU time used [s]. */
+static double sweep_rate(const char *tool, const char *env, int jobs, int points, long *failed,
+                         double *cpu)
 {
     char cmd[2048];
     const char *db = "/tmp/bench_rollover_sweep.db";
@@ -170,9 +173,15 @@ static double sweep_rate(const char *tool, const char *env, int jobs, int points
     snprintf(cmd, sizeof cmd, "rm -f %s %s-wal %s-shm; %s %s --db %s --vehicle bo105 "
              "--taxi-speed 0 --coll 30 --cyc -150:150:%d --ped -150:150:%d --jobs %d --quiet",
              db, db, db, env, tool, db, points, points, jobs);
+    struct rusage u0, u1;
+    getrusage(RUSAGE_CHILDREN, &u0);
     double t0 = now_s();
     int rc = system(cmd);
     double t = now_s() - t0;
+    getrusage(RUSAGE_CHILDREN, &u1);
+    *cpu = (u1.ru_utime.tv_sec - u0.ru_utime.tv_sec) + (u1.ru_stime.tv_sec - u0.ru_stime.tv_sec)
+         + ((u1.ru_utime.tv_usec - u0.ru_utime.tv_usec) + (u1.ru_stime.tv_usec - u0.ru_stime.tv_usec))
+               * 1e-6;
     sqlite3 *h;
     *failed = -1;
     if (sqlite3_open(db, &h) == SQLITE_OK) {
@@ -193,10 +202,10 @@ static double sweep_rate(const char *tool, const char *env, int jobs, int points
 
 static void sweep_bench(const char *build)
 {
-    char real[1024], dbl[1024];
+    char real[1100], dbl[1100];
     snprintf(real, sizeof real, "%s/hfdm-sweep", build);
     snprintf(dbl, sizeof dbl, "%s/tests/hfdm-sweep-double", build);
-    /* The real tool says so when it was built without the flight model. */
+    /* The double stands in if the tool cannot run (not built). */
     char probe[1200];
     snprintf(probe, sizeof probe, "%s --help >/dev/null 2>&1", real);
     int have_model = access(real, X_OK) == 0 && system(probe) == 0;
@@ -204,17 +213,28 @@ static void sweep_bench(const char *build)
     const char *env = have_model ? "" : "HFDM_DOUBLE_SPIN_US=2000";
     int points = have_model ? 9 : 21;
     long f1, f2;
-    double r1 = sweep_rate(tool, env, 1, points, &f1), r2 = sweep_rate(tool, env, 2, points, &f2);
+    double c1, c2;
+    double r1 = sweep_rate(tool, env, 1, points, &f1, &c1);
+    double r2 = sweep_rate(tool, env, 2, points, &f2, &c2);
+    int n = points * points;
     printf("sweep (%s, %d points, %ld failed): %.1f runs/s with 1 job, %.1f with 2: "
-           "scaling %.2f\n", have_model ? "flight model" : "tests-only double, 2 ms of CPU per run",
-           points * points, f1, r1, r2, r1 > 0 ? r2 / r1 : 0);
+           "scaling %.2f; CPU %.1f ms a run with 1 job, %.1f with 2 (on free cores the "
+           "scaling would be %.2f)\n",
+           have_model ? "flight model" : "tests-only double, 2 ms of CPU per run", n, f1, r1, r2,
+           r1 > 0 ? r2 / r1 : 0, 1e3 * c1 / n, 1e3 * c2 / n, c2 > 0 ? 2 * c1 / c2 : 0);
 }
 
 int main(int argc, char **argv)
 {
-    const char *build = argc > 1 ? argv[1] : "build";
-    char ext[1024];
-    snprintf(ext, sizeof ext, "%s/hfdm", build);
+    /* tests/bench/run gives the extension's path and HFDM_BUILD */
+    const char *ext = argc > 1 ? argv[1] : "build/hfdm.so", *env = getenv("HFDM_BUILD");
+    char build[1024];
+    if (env) snprintf(build, sizeof build, "%s", env);
+    else {
+        snprintf(build, sizeof build, "%s", ext);
+        char *slash = strrchr(build, '/');
+        if (slash) *slash = 0; else snprintf(build, sizeof build, ".");
+    }
     lookup_bench(ext);
     sweep_bench(build);
     return 0;

@@ -23,6 +23,11 @@
 
 #include "sweep.h"
 
+/* sql/rollover.sql, embedded at build time (as in hfdm-sweep). */
+static const char rollover_schema[] = {
+#include "rollover_sql.h"
+};
+
 #define DEG (3.14159265358979323846 / 180.0)
 
 struct vehicle {
@@ -141,6 +146,7 @@ int main(int argc, char **argv)
         double_vehicle_load, double_vehicle_free, double_vehicle_describe,
         double_case_new, double_run, double_case_free,
         double_cause_name, double_default_limits,
+        rollover_schema,
     };
     return sweep_main(argc, argv, &double_model);
 }
