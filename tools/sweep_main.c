@@ -165,16 +165,25 @@ static int check_name(const char *opt, const char *s, size_t cap)
     return 0;
 }
 
+/* x to 12 significant digits: the model's defaults in degrees without the
+** rounding error of the conversion (60 deg/s, not 59.999999999999993). */
+static double tidy(double x)
+{
+    char buf[32];
+    snprintf(buf, sizeof buf, "%.12g", x);
+    return strtod(buf, NULL);
+}
+
 /* Parses the run's arguments into d and o; 0, or -1 after saying why. */
 static int parse_run(int argc, char **argv, const sweep_model *m, sweep_def *d,
                      sweep_options *o, int *help)
 {
     rollover_limits lim;
     m->default_limits(&lim);
-    d->roll_limit_deg = 30;
-    d->roll_rate_limit_dps = lim.roll_rate / DEG;
-    d->yaw_rate_limit_dps = lim.yaw_rate / DEG;
-    d->slide_limit_mps = lim.slide_speed;
+    d->roll_limit_deg = tidy(lim.roll_angle / DEG);
+    d->roll_rate_limit_dps = tidy(lim.roll_rate / DEG);
+    d->yaw_rate_limit_dps = tidy(lim.yaw_rate / DEG);
+    d->slide_limit_mps = tidy(lim.slide_speed);
     d->t_apply = 2;
     d->t_end = 12;
     d->taxi_speed = NAN;
