@@ -27,13 +27,14 @@ SQLITE_EXTENSION_INIT3
 ** connection) or, inside an explicit transaction, after any write of this
 ** connection (sqlite3_total_changes64), so uncommitted own changes are seen.
 ** The check is made once per statement (auxiliary data with a negative
-** argument, kept for the whole statement), after a nested read of
-** PRAGMA data_version (a statement that reads no table of main has not yet
-** opened the read transaction that brings the pager up to date). Look-ups are O(1) on uniform axes
-** and a binary search otherwise. The functions read a table, so they are
-** neither deterministic nor innocuous.
+** argument, kept for the whole statement), after a nested read of PRAGMA
+** data_version (a statement that reads no table of main has not yet opened
+** the read transaction that brings the pager up to date). Look-ups are O(1)
+** on uniform axes and a binary search otherwise. The functions read a table,
+** so they are neither deterministic nor innocuous.
 */
 #include <math.h>
+#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -388,10 +389,13 @@ static const char *function_name(int q, int cause)
     return cause ? "rollover_cause" : names[q];
 }
 
-static void error_for(sqlite3_context *ctx, const char *fn, const char *fmt, const char *a,
-                      const char *b)
+static void __attribute__((format(printf, 3, 4)))
+error_for(sqlite3_context *ctx, const char *fn, const char *fmt, ...)
 {
-    char *msg = sqlite3_mprintf(fmt, a, b);
+    va_list ap;
+    va_start(ap, fmt);
+    char *msg = sqlite3_vmprintf(fmt, ap);
+    va_end(ap);
     char *full = msg ? sqlite3_mprintf("%s(): %s", fn, msg) : NULL;
     if (full) sqlite3_result_error(ctx, full, -1);
     else sqlite3_result_error_nomem(ctx);
@@ -419,19 +423,19 @@ static const boundary *find_boundary(sqlite3_context *ctx, rollover_cache *c, co
                                      int argc, sqlite3_value **argv)
 {
     if (c->error) {
-        error_for(ctx, fn, "%s%s", c->error, "");
+        error_for(ctx, fn, "%s", c->error);
         return NULL;
     }
     const boundary *found = NULL;
     const char *name = NULL;
     if (argc < 4) {
         if (c->nb == 1) found = &c->b[0];
-        else if (c->nb == 0) error_for(ctx, fn, "rollover_boundary is empty%s%s", "", "");
+        else if (c->nb == 0) error_for(ctx, fn, "rollover_boundary is empty");
         else {
             char *list = sweep_list(c, NULL);
             if (!list) { sqlite3_result_error_nomem(ctx); return NULL; }
             error_for(ctx, fn, "rollover_boundary holds several sweeps (%s): name the vehicle "
-                      "or sweep as the 4th argument%s", list, "");
+                      "or sweep as the 4th argument", list);
             sqlite3_free(list);
         }
     } else {
@@ -446,7 +450,7 @@ static const boundary *find_boundary(sqlite3_context *ctx, rollover_cache *c, co
         for (int i = 0; i < c->nb && !found && matches == 1; i++)
             if (strcmp(c->b[i].vehicle, name) == 0) found = &c->b[i];
         if (!found && matches == 0) {
-            error_for(ctx, fn, "no boundary for vehicle '%s' in rollover_boundary%s", name, "");
+            error_for(ctx, fn, "no boundary for vehicle '%s' in rollover_boundary", name);
         } else if (!found) {
             char *list = sweep_list(c, name);
             if (!list) { sqlite3_result_error_nomem(ctx); return NULL; }
@@ -456,7 +460,7 @@ static const boundary *find_boundary(sqlite3_context *ctx, rollover_cache *c, co
         }
     }
     if (found && found->error) {
-        error_for(ctx, fn, "%s%s", found->error, "");
+        error_for(ctx, fn, "%s", found->error);
         return NULL;
     }
     if (found && name) {     /* remember it for the next row */
