@@ -217,11 +217,11 @@ static void sweep_bench(const char *build)
     double r1 = sweep_rate(tool, env, 1, points, &f1, &c1);
     double r2 = sweep_rate(tool, env, 2, points, &f2, &c2);
     int n = points * points;
+    /* equal CPU per run with 1 and 2 jobs: what scaling is lost is the machine's */
     printf("sweep (%s, %d points, %ld failed): %.1f runs/s with 1 job, %.1f with 2: "
-           "scaling %.2f; CPU %.1f ms a run with 1 job, %.1f with 2 (on free cores the "
-           "scaling would be %.2f)\n",
+           "scaling %.2f; CPU %.1f ms a run with 1 job, %.1f with 2\n",
            have_model ? "flight model" : "tests-only double, 2 ms of CPU per run", n, f1, r1, r2,
-           r1 > 0 ? r2 / r1 : 0, 1e3 * c1 / n, 1e3 * c2 / n, c2 > 0 ? 2 * c1 / c2 : 0);
+           r1 > 0 ? r2 / r1 : 0, 1e3 * c1 / n, 1e3 * c2 / n);
 }
 
 int main(int argc, char **argv)
