@@ -14,6 +14,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #define DEG (M_PI / 180)
 
@@ -54,14 +55,24 @@ int main(void)
     CHECK(worst_att < 0.02 * DEG, "attitude within 0.02 deg (%.2g deg)", worst_att / DEG);
     sim_free(s);
 
+    /* At rest the free-rolling wheels (no brakes in the model) cannot hold
+    ** the forward-tilted rotor's push: the trim says so instead of leaning on
+    ** a LuGre bristle beyond static friction. */
+    trim_setup rest = { .kind = TRIM_GROUND, .collective = 25 };
+    trim_result rr;
+    rc = heli_trim(&h, &rest, &rr, err, sizeof err);
+    CHECK(rc == -1 && strstr(err, "would slide"), "at rest on rolling wheels: 'would slide' (%s)", err);
+
     rollover_setup rs = { .taxi_speed = 3, .coll = 20, .t_apply = 1, .t_end = 9 };
     rollover_default_limits(&rs.limits);
     rs.limits.roll_rate = rs.limits.yaw_rate = rs.limits.slide_speed = 0;
     rollover_case *c = rollover_case_new(&v, &rs, err, sizeof err);
     if (!CHECK(c != NULL, "taxi rollover case (%s)", c ? "ok" : err)) return CHECK_DONE();
     rollover_result n, p;
-    rollover_run(c, 0, 0, &n);
-    rollover_run(c, -60, 100, &p);
+    double cyc0, ped0;
+    rollover_case_trim(c, &cyc0, &ped0);
+    rollover_run(c, cyc0, ped0, &n);
+    rollover_run(c, cyc0 - 60, ped0 + 100, &p);
     printf("# taxi: neutral max roll %.3f deg; cyc -60 ped +100: %s after %.2f s, max roll %.1f deg, yaw rate %.1f deg/s\n",
            n.max_roll / DEG, rollover_cause_name(p.cause), p.ttc, p.max_roll / DEG, p.max_yaw_rate / DEG);
     CHECK(n.status == ROLLOVER_OK && n.cause == ROLLOVER_NONE && n.max_roll < 1 * DEG, "taxi with neutral inputs never rolls");
