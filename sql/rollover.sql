@@ -1,7 +1,7 @@
 -- rollover.sql: the tables of the rollover boundary sweep (paper Figs. 11-15).
 --
--- Written by hfdm-sweep (which creates exactly this schema; a test compares
--- the two) and read by the extension's rollover_ttc() and companions.
+-- Written by hfdm-sweep (which embeds this file at build time) and read by
+-- the extension's rollover_ttc() and companions.
 -- One sweep is a starting condition (a vehicle trimmed in ground taxi) and a
 -- grid of control positions stepped to from the trim; each grid point is one
 -- simulated run.
@@ -48,4 +48,15 @@ CREATE TABLE IF NOT EXISTS rollover_boundary (
     status            TEXT NOT NULL CHECK (status IN ('ok', 'failed')),
     message           TEXT,                -- the solver's reason when failed
     PRIMARY KEY (sweep, coll, cyc, ped)
+) WITHOUT ROWID;
+
+-- The trim positions of lateral cyclic and pedal per collective [% of
+-- travel]: the neutral run (controls held), the centre the safe region moves
+-- with (the paper's Fig. 15). Written with the first results of a collective.
+CREATE TABLE IF NOT EXISTS rollover_trim (
+    sweep             TEXT NOT NULL REFERENCES rollover_sweep(sweep),
+    coll              REAL NOT NULL,       -- collective [% of travel]
+    cyc               REAL NOT NULL,       -- lateral cyclic trim position [% of travel]
+    ped               REAL NOT NULL,       -- pedal trim position [% of travel]
+    PRIMARY KEY (sweep, coll)
 ) WITHOUT ROWID;

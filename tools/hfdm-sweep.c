@@ -85,7 +85,7 @@ static void describe_vehicle(const void *vehicle, char *buf, size_t n)
 static const sweep_model flight_model = {
     "hfdm flight model (model/rollover.c)",
     load_vehicle, free_vehicle, describe_vehicle,
-    rollover_case_new, rollover_run, rollover_case_free,
+    rollover_case_new, rollover_run, rollover_case_free, rollover_case_trim,
     rollover_cause_name, rollover_default_limits,
     rollover_schema,
 };

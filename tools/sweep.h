@@ -32,6 +32,7 @@ typedef struct {
                                char *err, size_t errlen);
     int (*run)(rollover_case *c, double cyc, double ped, rollover_result *out);
     void (*case_free)(rollover_case *c);
+    void (*case_trim)(const rollover_case *c, double *cyc, double *ped);
     const char *(*cause_name)(int cause);
     void (*default_limits)(rollover_limits *lim);
     const char *schema_sql;    /* sql/rollover.sql, embedded by the tool at build time */

@@ -90,6 +90,7 @@ int sweep_db_schema(sqlite3 *db, const char *schema_sql, char *err, size_t errle
         "roll_rate_limit_dps", "yaw_rate_limit_dps", "slide_limit_mps", "coll_grid",
         "cyc_grid", "ped_grid", "shard", "points_total", "points_done", "model_version",
         "created", "updated", "run_time_s", NULL};
+    static const char *const trim_cols[] = {"sweep", "coll", "cyc", "ped", NULL};
     static const char *const boundary_cols[] = {
         "sweep", "vehicle", "coll", "cyc", "ped", "ttc", "cause", "max_roll_deg",
         "max_roll_rate_dps", "max_yaw_rate_dps", "status", "message", NULL};
@@ -100,7 +101,8 @@ int sweep_db_schema(sqlite3 *db, const char *schema_sql, char *err, size_t errle
         return -1;
     }
     return check_columns(db, "rollover_sweep", sweep_cols, err, errlen)
-        || check_columns(db, "rollover_boundary", boundary_cols, err, errlen) ? -1 : 0;
+        || check_columns(db, "rollover_boundary", boundary_cols, err, errlen)
+        || check_columns(db, "rollover_trim", trim_cols, err, errlen) ? -1 : 0;
 }
 
 static void copy_text(char *dst, size_t n, const unsigned char *src)

@@ -44,6 +44,29 @@ static int copy_rows(sqlite3 *out, sqlite3 *in, const char *sweep, const char *p
     return rc == SQLITE_DONE ? 0 : -1;
 }
 
+/* The trim positions of a sweep (shards made before rollover_trim have none). */
+static int copy_trims(sqlite3 *out, sqlite3 *in, const char *sweep, const char *path,
+                      char *err, size_t errlen)
+{
+    sqlite3_stmt *rd, *wr = NULL;
+    if (sqlite3_prepare_v2(in, "SELECT sweep, coll, cyc, ped FROM rollover_trim WHERE sweep = ?",
+                           -1, &rd, NULL) != SQLITE_OK)
+        return 0;
+    int rc = sqlite3_prepare_v2(out, "INSERT INTO rollover_trim(sweep, coll, cyc, ped) VALUES "
+                                "(?1, ?2, ?3, ?4) ON CONFLICT DO NOTHING", -1, &wr, NULL);
+    sqlite3_bind_text(rd, 1, sweep, -1, SQLITE_STATIC);
+    while (rc == SQLITE_OK && (rc = sqlite3_step(rd)) == SQLITE_ROW) {
+        for (int c = 0; c < 4; c++) sqlite3_bind_value(wr, c + 1, sqlite3_column_value(rd, c));
+        rc = sqlite3_step(wr) == SQLITE_DONE ? SQLITE_OK : SQLITE_ERROR;
+        sqlite3_reset(wr);
+    }
+    if (rc != SQLITE_DONE) snprintf(err, errlen, "cannot copy the trims of sweep '%s' from %s: %s",
+                                    sweep, path, sqlite3_errmsg(out));
+    sqlite3_finalize(rd);
+    sqlite3_finalize(wr);
+    return rc == SQLITE_DONE ? 0 : -1;
+}
+
 /* Adds one sweep of a shard to out; 0 or -1 with err set. */
 static int merge_sweep(sqlite3 *out, const char *out_path, sqlite3 *in, const char *sweep,
                        const char *path, const char *date, char *err, size_t errlen)
@@ -69,7 +92,8 @@ static int merge_sweep(sqlite3 *out, const char *out_path, sqlite3 *in, const ch
     } else {
         snprintf(err, errlen, "%s", why);
     }
-    if (rc == 1) rc = copy_rows(out, in, sweep, path, err, errlen) ? -1 : 1;
+    if (rc == 1) rc = copy_rows(out, in, sweep, path, err, errlen)
+                      || copy_trims(out, in, sweep, path, err, errlen) ? -1 : 1;
     sweep_def_free(&shard);
     if (rc != 1) return -1;
 

@@ -24,6 +24,7 @@
 typedef struct {
     double *cyc, *ped, *v;    /* axes and values v[i * nj + j] (NaN for none) */
     int ni, nj;
+    double trim_cyc, trim_ped;  /* the trim point (NaN if not recorded) */
 } map;
 
 typedef struct {
@@ -209,6 +210,21 @@ static void colour_bar(FILE *f, const map_style *s)
     fprintf(f, "</text>\n");
 }
 
+/* A cross at the trim point, the neutral run (the safe region's centre). */
+static void trim_mark(FILE *f, const map *m)
+{
+    if (isnan(m->trim_cyc) || m->trim_cyc < m->cyc[0] || m->trim_cyc > m->cyc[m->ni - 1]
+        || m->trim_ped < m->ped[0] || m->trim_ped > m->ped[m->nj - 1])
+        return;
+    double x = sx(m, m->trim_cyc), y = sy(m, m->trim_ped);
+    fprintf(f, "<g class=\"trim\"><title>trim point</title>"
+            "<path d=\"M%.2f %.2fh16M%.2f %.2fv16\" stroke=\"#fff\" stroke-width=\"4\"/>"
+            "<path d=\"M%.2f %.2fh16M%.2f %.2fv16\" stroke=\"#000\" stroke-width=\"2\"/>"
+            "<text x=\"%.2f\" y=\"%.2f\" fill=\"#fff\" font-weight=\"bold\">trim</text>"
+            "<text x=\"%.2f\" y=\"%.2f\">trim</text></g>\n",
+            x - 8, y, x, y - 8, x - 8, y, x, y - 8, x + 10.8, y - 9.2, x + 10, y - 10);
+}
+
 static int write_map(const char *path, const map *m, const map_style *s)
 {
     FILE *f = fopen(path, "w");
@@ -224,6 +240,7 @@ static int write_map(const char *path, const map *m, const map_style *s)
     fprintf(f, "</text>\n");
     cells(f, m, s);
     for (int l = 0; l < s->n_levels; l++) contour(f, m, s->levels[l]);
+    trim_mark(f, m);
     axes(f, m);
     colour_bar(f, s);
     fprintf(f, "</svg>\n");
@@ -241,6 +258,23 @@ static int parse_levels(const char *opt, const char *text, double **out, int *n)
     *out = a.v;
     *n = a.n;
     return 0;
+}
+
+/* The trim point of one collective into both maps, if recorded. */
+static void read_trim(sqlite3 *db, const char *sweep, double coll, map *a, map *b)
+{
+    sqlite3_stmt *st;
+    a->trim_cyc = a->trim_ped = b->trim_cyc = b->trim_ped = NAN;
+    if (sqlite3_prepare_v2(db, "SELECT cyc, ped FROM rollover_trim WHERE sweep = ? AND coll = ?",
+                           -1, &st, NULL) != SQLITE_OK)
+        return;
+    sqlite3_bind_text(st, 1, sweep, -1, SQLITE_STATIC);
+    sqlite3_bind_double(st, 2, coll);
+    if (sqlite3_step(st) == SQLITE_ROW) {
+        a->trim_cyc = b->trim_cyc = sqlite3_column_double(st, 0);
+        a->trim_ped = b->trim_ped = sqlite3_column_double(st, 1);
+    }
+    sqlite3_finalize(st);
 }
 
 /* Reads one collective of a sweep: axes and two quantities. */
@@ -345,7 +379,9 @@ static int plot_sweep(sqlite3 *db, const char *sweep, const char *vehicle, const
         map ttc = {0}, roll = {0};
         char c[32], path[1024], title[400];
         sweep_format_double(c, sizeof c, coll);
-        if (read_maps(db, sweep, coll, &ttc, &roll)) {
+        if (read_maps(db, sweep, coll, &ttc, &roll) == 0)
+            read_trim(db, sweep, coll, &ttc, &roll);
+        else {
             fprintf(stderr, "hfdm-sweep: plot: sweep '%s' at collective %s %%: not a rectangular "
                     "grid of at least 2 x 2 points, skipped\n", sweep, c);
             map_free(&ttc);

@@ -24,8 +24,11 @@
 
 #define DEG (3.14159265358979323846 / 180.0)
 
+/* A result, or (trim set) the trim positions of the point's collective. */
 typedef struct {
     long point;
+    int trim;
+    double trim_cyc, trim_ped;
     rollover_result r;
 } point_result;
 
@@ -79,10 +82,12 @@ static void fail_result(rollover_result *r, const char *fmt, const char *why)
         memcpy(r->message + sizeof r->message - 4, "...", 4);    /* cut, and says so */
 }
 
-/* One grid point on the worker's case, re-trimming when the collective changes. */
-static void run_point(sweep_shared *sh, rollover_case **c, int *case_k, char *trim_err,
-                      size_t trim_len, long point, rollover_result *r)
+/* One grid point on the worker's case, re-trimming when the collective
+** changes; 1 if it trimmed with success (trim positions in trim[]), else 0. */
+static int run_point(sweep_shared *sh, rollover_case **c, int *case_k, char *trim_err,
+                     size_t trim_len, long point, rollover_result *r, double trim[2])
 {
+    int trimmed = 0;
     const sweep_def *d = sh->d;
     int k, i, j;
     sweep_point(d, point, &k, &i, &j);
@@ -92,10 +97,14 @@ static void run_point(sweep_shared *sh, rollover_case **c, int *case_k, char *tr
         trim_err[0] = 0;
         *c = sh->m->case_new(sh->vehicle, &s, trim_err, trim_len);
         *case_k = k;
+        if (*c) {
+            sh->m->case_trim(*c, &trim[0], &trim[1]);
+            trimmed = 1;
+        }
     }
     if (!*c) {
         fail_result(r, "trim failed: %s", trim_err[0] ? trim_err : "no reason given");
-        return;
+        return trimmed;
     }
     memset(r, 0, sizeof *r);
     if (sh->m->run(*c, d->cyc.v[i], d->ped.v[j], r) != 0 || r->status != ROLLOVER_OK) {
@@ -105,12 +114,14 @@ static void run_point(sweep_shared *sh, rollover_case **c, int *case_k, char *tr
         sh->m->case_free(*c);      /* the next run starts from a fresh trim */
         *c = NULL;
         *case_k = -1;
-        return;
+        return trimmed;
     }
     if (r->cause == ROLLOVER_NONE) r->ttc = d->t_end - d->t_apply;
+    return trimmed;
 }
 
-static int push_result(sweep_shared *sh, long point, const rollover_result *r)
+static int push_result(sweep_shared *sh, long point, const rollover_result *r,
+                       const double *trim)
 {
     if (sh->q_len == sh->q_cap) {
         long cap = sh->q_cap ? 2 * sh->q_cap : 256;
@@ -119,9 +130,11 @@ static int push_result(sweep_shared *sh, long point, const rollover_result *r)
         sh->queue = q;
         sh->q_cap = cap;
     }
-    sh->queue[sh->q_len].point = point;
-    sh->queue[sh->q_len].r = *r;
-    sh->q_len++;
+    point_result *q = &sh->queue[sh->q_len++];
+    q->point = point;
+    q->trim = trim != NULL;
+    if (trim) q->trim_cyc = trim[0], q->trim_ped = trim[1];
+    else q->r = *r;
     return 0;
 }
 
@@ -136,9 +149,12 @@ static void *worker(void *arg)
         long point = sh->pending[sh->next++];
         pthread_mutex_unlock(&sh->mu);
         rollover_result r;
-        run_point(sh, &c, &case_k, trim_err, sizeof trim_err, point, &r);
+        double trim[2];
+        int trimmed = run_point(sh, &c, &case_k, trim_err, sizeof trim_err, point, &r, trim);
         pthread_mutex_lock(&sh->mu);
-        if (push_result(sh, point, &r)) sh->oom = sh->stop = 1;
+        /* the trim goes first, so it is written no later than its first result */
+        if ((trimmed && push_result(sh, point, NULL, trim)) || push_result(sh, point, &r, NULL))
+            sh->oom = sh->stop = 1;
         pthread_cond_signal(&sh->cv);
     }
     sh->running--;
@@ -151,7 +167,7 @@ static void *worker(void *arg)
 /* The writer's statements and counters. */
 typedef struct {
     sqlite3 *db;
-    sqlite3_stmt *insert, *update;
+    sqlite3_stmt *insert, *update, *trim;
     const sweep_def *d;
     const sweep_model *m;
     const sweep_options *o;
@@ -168,11 +184,22 @@ static int write_batch(sweep_writer *w, const point_result *q, long n, char *err
         sweep_db_error(w->db, rc, w->o->db_path, w->o->busy_ms, "write results", err, errlen);
         return 1;
     }
-    long added = 0, failed = 0;
+    long added = 0, failed = 0, points = 0;
     for (long b = 0; rc == SQLITE_OK && b < n; b++) {
         const rollover_result *r = &q[b].r;
         int k, i, j, ok = r->status == ROLLOVER_OK;
         sweep_point(d, q[b].point, &k, &i, &j);
+        if (q[b].trim) {
+            sqlite3_bind_text(w->trim, 1, d->sweep, -1, SQLITE_STATIC);
+            sqlite3_bind_double(w->trim, 2, d->coll.v[k]);
+            sqlite3_bind_double(w->trim, 3, q[b].trim_cyc);
+            sqlite3_bind_double(w->trim, 4, q[b].trim_ped);
+            rc = sqlite3_step(w->trim);
+            rc = rc == SQLITE_DONE ? SQLITE_OK : rc;
+            sqlite3_reset(w->trim);
+            continue;
+        }
+        points++;
         sqlite3_stmt *st = w->insert;
         sqlite3_bind_text(st, 1, d->sweep, -1, SQLITE_STATIC);
         sqlite3_bind_text(st, 2, d->vehicle, -1, SQLITE_STATIC);
@@ -216,7 +243,7 @@ static int write_batch(sweep_writer *w, const point_result *q, long n, char *err
         sqlite3_exec(w->db, "ROLLBACK", NULL, NULL, NULL);
         return -1;
     }
-    w->written += n;
+    w->written += points;
     w->failed += failed;
     w->last_commit = t;
     return 0;
@@ -480,7 +507,7 @@ int sweep_run(const sweep_model *m, sweep_def *d, const sweep_options *o)
     memset(&sh, 0, sizeof sh);
     sh.m = m;
     sh.d = d;
-    sweep_writer w = {NULL, NULL, NULL, d, m, o, now_s(), 0, 0};
+    sweep_writer w = {NULL, NULL, NULL, NULL, d, m, o, now_s(), 0, 0};
     void *vehicle = m->vehicle_load(d->vehicle, err, sizeof err);
     if (!vehicle) {
         fprintf(stderr, "hfdm-sweep: %s\n", err);
@@ -507,7 +534,10 @@ int sweep_run(const sweep_model *m, sweep_def *d, const sweep_options *o)
             || sqlite3_prepare_v2(w.db,
                 "UPDATE rollover_sweep SET points_done = points_done + ?1,"
                 " run_time_s = run_time_s + ?2, updated = ?3 WHERE sweep = ?4",
-                -1, &w.update, NULL) != SQLITE_OK)
+                -1, &w.update, NULL) != SQLITE_OK
+            || sqlite3_prepare_v2(w.db,
+                "INSERT INTO rollover_trim(sweep, coll, cyc, ped) VALUES (?1, ?2, ?3, ?4)"
+                " ON CONFLICT DO NOTHING", -1, &w.trim, NULL) != SQLITE_OK)
             snprintf(err, sizeof err, "%s: %s", o->db_path, sqlite3_errmsg(w.db));
         else
             status = compute(&sh, &w, n_done, err, sizeof err);
@@ -515,6 +545,7 @@ int sweep_run(const sweep_model *m, sweep_def *d, const sweep_options *o)
     if (status == 1 && err[0]) fprintf(stderr, "hfdm-sweep: %s\n", err);
     sqlite3_finalize(w.insert);
     sqlite3_finalize(w.update);
+    sqlite3_finalize(w.trim);
     free(sh.queue);
     free(pending);
     sqlite3_close(w.db);

@@ -139,12 +139,18 @@ static int double_run(rollover_case *c, double cyc, double ped, rollover_result 
 
 static void double_case_free(rollover_case *c) { free(c); }
 
+static void double_case_trim(const rollover_case *c, double *cyc, double *ped)
+{
+    *cyc = c->c0;
+    *ped = c->p0;
+}
+
 int main(int argc, char **argv)
 {
     static const sweep_model double_model = {
         "test double 1 (tests/double/hfdm-sweep-double.c)",
         double_vehicle_load, double_vehicle_free, double_vehicle_describe,
-        double_case_new, double_run, double_case_free,
+        double_case_new, double_run, double_case_free, double_case_trim,
         double_cause_name, double_default_limits,
         rollover_schema,
     };

@@ -37,10 +37,12 @@ check "runs reaching no limit get the window length and cause 'none'" test "$(q 
 check "limited runs end inside the window" test "$(q "$T/ref.db" "SELECT max(ttc) < 10 AND count(DISTINCT cause) >= 3 FROM rollover_boundary WHERE cause != 'none'")" = 1
 check "the roll limit reached is the one asked" test "$(q "$T/ref.db" "SELECT count(*) > 0 AND max(abs(max_roll_deg - 30)) < 1e-9 FROM rollover_boundary WHERE cause = 'roll_angle'")" = 1
 check "the database is in WAL mode" test "$(q "$T/ref.db" "PRAGMA journal_mode")" = wal
+check "the trim positions are recorded for each collective that trims" test "$(q "$T/ref.db" "SELECT group_concat(coll || ':' || cyc || ':' || ped, ' ') FROM rollover_trim")" = "20.0:-0.5:-4.0 40.0:0.5:4.0"
+trims() { q "$1" "SELECT group_concat(coll || ':' || cyc || ':' || ped, ' ') FROM rollover_trim WHERE sweep = 'bo105'"; }
 
 # The schema is sql/rollover.sql's, column by column.
 sqlite3 "$T/schema.db" < sql/rollover.sql
-cols="SELECT group_concat(t || ':' || name || ':' || type || ':' || \"notnull\" || ':' || pk, ' ') FROM (SELECT 'rollover_sweep' AS t, * FROM pragma_table_xinfo('rollover_sweep') UNION ALL SELECT 'rollover_boundary', * FROM pragma_table_xinfo('rollover_boundary'))"
+cols="SELECT group_concat(t || ':' || name || ':' || type || ':' || \"notnull\" || ':' || pk, ' ') FROM (SELECT 'rollover_sweep' AS t, * FROM pragma_table_xinfo('rollover_sweep') UNION ALL SELECT 'rollover_boundary', * FROM pragma_table_xinfo('rollover_boundary') UNION ALL SELECT 'rollover_trim', * FROM pragma_table_xinfo('rollover_trim'))"
 check "the tool's schema is sql/rollover.sql's" test "$(q "$T/ref.db" "$cols")" = "$(q "$T/schema.db" "$cols")"
 
 # Results do not depend on --jobs.
@@ -72,6 +74,7 @@ ok $rc "after $attempt starts (killed $partial times part-way) the sweep complet
 check "several kills hit a part-done sweep" test "$partial" -ge 2
 check "the resumed table equals a clean run's" test "$(differ "$T/kill.db" "$T/ref.db")" = 0
 check "points_done is right after the kills" test "$(q "$T/kill.db" "SELECT points_done FROM rollover_sweep")" = $N
+check "... and the trims are all there" test "$(trims "$T/kill.db")" = "$(trims "$T/ref.db")"
 
 # SIGINT stops cleanly (status 130) and says how to resume.
 HFDM_DOUBLE_SPIN_US=10000 "$SWEEP" --db "$T/int.db" "${A[@]}" --jobs 2 2>"$T/err" & pid=$!
@@ -89,6 +92,7 @@ check "shards are disjoint" test "$(sqlite3 "$T/s1.db" "ATTACH '$T/s2.db' AS o; 
 "$SWEEP" merge "$T/m.db" "$T/s1.db" "$T/s2.db" "$T/s3.db"; rc=$?
 ok $rc "merge succeeds"
 check "merged shards equal a single run" test "$(differ "$T/m.db" "$T/ref.db")" = 0
+check "merge copies the trims" test "$(trims "$T/m.db")" = "$(trims "$T/ref.db")"
 check "the merged sweep is whole" test "$(q "$T/m.db" "SELECT points_done || ' ' || points_total || ' ' || coalesce(shard, 'whole') FROM rollover_sweep")" = "$N $N whole"
 before=$(sum "$T/m.db")
 "$SWEEP" --db "$T/m.db" "${A[@]}"
@@ -225,6 +229,7 @@ check "... with contour lines at the levels" test "$(grep -c 'class="contour"' "
 check "... with axes and units" grep -q 'lateral cyclic \[%\]' "$svg"
 check "... and a colour scale" grep -q 'ttc \[s\]' "$svg"
 check "the roll map marks the limit" grep -q 'max roll angle \[deg\]' "$T/plots/bo105_coll20_max_roll.svg"
+check "... and the maps mark the trim point" grep -q 'class="trim"' "$svg"
 if command -v xmllint >/dev/null; then
     xmllint --noout "$T"/plots/*.svg; ok $? "the SVG files are well-formed XML"
 else
@@ -244,7 +249,10 @@ if "$REAL" --help >/dev/null 2>&1; then
     "$REAL" --db "$T/real1.db" "${R[@]}" --jobs 1; rc=$?
     ok $rc "the flight-model tool runs a 3 x 3 sweep"
     check "... with every point done" test "$(q "$T/real1.db" "SELECT count(*) || ' ' || sum(status = 'ok') FROM rollover_boundary")" = "9 9"
-    check "... the neutral point reaching no limit" test "$(q "$T/real1.db" "SELECT cause || ' ' || ttc FROM rollover_boundary WHERE cyc = 0 AND ped = 0")" = "none 10.0"
+    trim=($(q "$T/real1.db" "SELECT cyc, ped FROM rollover_trim WHERE coll = 30" | tr '|' ' '))
+    check "... and its trim recorded" test "${#trim[@]}" = 2
+    "$REAL" --db "$T/real3.db" --sweep neutral "${R[@]}" --cyc "${trim[0]}" --ped "${trim[1]}"
+    check "... where controls held reach no limit" test "$(q "$T/real3.db" "SELECT cause || ' ' || ttc FROM rollover_boundary WHERE sweep = 'neutral'")" = "none 10.0"
     check "... and the vehicle file's checksum recorded" grep -q "bo105.txt fnv1a" <<<"$(q "$T/real1.db" "SELECT model_version FROM rollover_sweep")"
     "$REAL" --db "$T/real2.db" "${R[@]}" --jobs 2
     check "the flight model gives the same table with --jobs 2" test "$(differ "$T/real1.db" "$T/real2.db")" = 0
