@@ -220,9 +220,9 @@ static void trim_mark(FILE *f, const map *m)
     fprintf(f, "<g class=\"trim\"><title>trim point</title>"
             "<path d=\"M%.2f %.2fh16M%.2f %.2fv16\" stroke=\"#fff\" stroke-width=\"4\"/>"
             "<path d=\"M%.2f %.2fh16M%.2f %.2fv16\" stroke=\"#000\" stroke-width=\"2\"/>"
-            "<text x=\"%.2f\" y=\"%.2f\" fill=\"#fff\" font-weight=\"bold\">trim</text>"
-            "<text x=\"%.2f\" y=\"%.2f\">trim</text></g>\n",
-            x - 8, y, x, y - 8, x - 8, y, x, y - 8, x + 10.8, y - 9.2, x + 10, y - 10);
+            "<rect x=\"%.2f\" y=\"%.2f\" width=\"26\" height=\"14\" fill=\"#fff\" "
+            "fill-opacity=\"0.8\"/><text x=\"%.2f\" y=\"%.2f\">trim</text></g>\n",
+            x - 8, y, x, y - 8, x - 8, y, x, y - 8, x + 9, y - 21, x + 10, y - 10);
 }
 
 static int write_map(const char *path, const map *m, const map_style *s)
