@@ -2,7 +2,7 @@
 -- on a fresh database: sqlite3 flights.db < lut/rollover_bo105.sql
 -- Made by `make boundary` (do not edit) with:
 --   hfdm-sweep --vehicle bo105 --taxi-speed 0 --coll 20,30,35 --cyc -150:150:41 --ped -150:150:41 --t-apply 2 --t-end 12
--- model: hfdm flight model (model/rollover.c); bo105.txt fnv1a 9682ec56577e2e05; computed 2026-12-14T20:03:21Z in 88 s, 5043 points
+-- model: hfdm flight model (model/rollover.c); bo105.txt fnv1a 9682ec56577e2e05; computed 2026-12-14T20:14:23Z in 25 s, 5043 points
 -- 0 points failed (trim or solver)
 BEGIN;
 
@@ -43,7 +43,18 @@ CREATE TABLE IF NOT EXISTS rollover_boundary (
     message           TEXT,                -- the solver's reason when failed
     PRIMARY KEY (sweep, coll, cyc, ped)
 ) WITHOUT ROWID;
-INSERT OR REPLACE INTO rollover_sweep VALUES('bo105','bo105',0.0,2.0,12.0,30.0,40.0,59.999999999999992896,2.0,'20,30,35','-150:150:41','-150:150:41',NULL,5043,5043,'hfdm flight model (model/rollover.c); bo105.txt fnv1a 9682ec56577e2e05','2026-12-14T20:01:53Z','2026-12-14T20:03:21Z',88.410241410999788058);
+
+CREATE TABLE IF NOT EXISTS rollover_trim (
+    sweep             TEXT NOT NULL REFERENCES rollover_sweep(sweep),
+    coll              REAL NOT NULL,       -- collective [% of travel]
+    cyc               REAL NOT NULL,       -- lateral cyclic trim position [% of travel]
+    ped               REAL NOT NULL,       -- pedal trim position [% of travel]
+    PRIMARY KEY (sweep, coll)
+) WITHOUT ROWID;
+INSERT OR REPLACE INTO rollover_sweep VALUES('bo105','bo105',0.0,2.0,12.0,30.0,40.0,60.0,2.0,'20,30,35','-150:150:41','-150:150:41',NULL,5043,5043,'hfdm flight model (model/rollover.c); bo105.txt fnv1a 9682ec56577e2e05','2026-12-14T20:13:58Z','2026-12-14T20:14:23Z',24.960434706999876652);
+INSERT OR REPLACE INTO rollover_trim VALUES('bo105',20.0,16.743392425887858365,12.5010901811991193);
+INSERT OR REPLACE INTO rollover_trim VALUES('bo105',30.0,15.228975077945213101,0.73284697842303681003);
+INSERT OR REPLACE INTO rollover_trim VALUES('bo105',35.0,14.347588419665367354,-5.895073186762190609);
 INSERT OR REPLACE INTO rollover_boundary VALUES('bo105','bo105',20.0,-150.0,-150.0,0.53291176150508468012,'roll_rate',11.186241881114309393,40.000000000002835067,36.338495461383047314,'ok',NULL);
 INSERT OR REPLACE INTO rollover_boundary VALUES('bo105','bo105',20.0,-150.0,-142.49999999999999999,0.52961818212685107809,'roll_rate',11.046900629842831165,40.000000000002223997,39.114847523522946914,'ok',NULL);
 INSERT OR REPLACE INTO rollover_boundary VALUES('bo105','bo105',20.0,-150.0,-135.0,0.52338299651967545855,'roll_rate',10.645934085227798604,40.0,48.814991054196660512,'ok',NULL);

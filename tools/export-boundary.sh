@@ -1,6 +1,6 @@
 #!/bin/sh
 # tools/export-boundary.sh DB COMMAND...: writes to stdout a SQL script that
-# loads the rollover boundary of DB (tables rollover_sweep and
+# loads the rollover boundary of DB (tables rollover_sweep, rollover_trim and
 # rollover_boundary, schema sql/rollover.sql) into any database. COMMAND is
 # the hfdm-sweep command line that made DB, recorded in the header.
 # `make boundary` makes lut/rollover_bo105.sql with it.
@@ -18,5 +18,6 @@ BEGIN;
 HEAD
 grep -v '^--' sql/rollover.sql
 sqlite3 "$db" ".mode insert rollover_sweep" "SELECT * FROM rollover_sweep" | sed 's/^INSERT INTO/INSERT OR REPLACE INTO/'
+sqlite3 "$db" ".mode insert rollover_trim" "SELECT * FROM rollover_trim ORDER BY coll" | sed 's/^INSERT INTO/INSERT OR REPLACE INTO/'
 sqlite3 "$db" ".mode insert rollover_boundary" "SELECT * FROM rollover_boundary ORDER BY coll, cyc, ped" | sed 's/^INSERT INTO/INSERT OR REPLACE INTO/'
 echo "COMMIT;"
