@@ -34,7 +34,7 @@ typedef struct {
 #define VRS_GRID(x1, z0, z1, inv_h) \
     (x1), (z0), (z1), (inv_h), (int)((x1) * (inv_h)) + 1, (int)(((z1) - (z0)) * (inv_h)) + 1
 
-#define VRS_ROOT_GRID     VRS_GRID(8.0, -8.0, 8.0, 32.0)
+#define VRS_ROOT_GRID     VRS_GRID(8.0, -8.0, 8.0, 16.0)
 #define VRS_MARGIN_FINE   VRS_GRID(1.5, -2.25, 0.25, 256.0)
 #define VRS_MARGIN_MEDIUM VRS_GRID(4.0, -4.0, 2.0, 32.0)
 #define VRS_MARGIN_COARSE VRS_GRID(16.0, -12.0, 10.0, 16.0)
