@@ -3,7 +3,7 @@
 **
 ** The same model as vrs.c, at a fraction of the cost: the parts that depend on
 ** the edgewise speed alone are interpolated linearly in x (errors ~1e-7), the
-** momentum root is refined by Newton from a tabulated guess (exact to ~1e-13),
+** momentum root is refined by Newton from a tabulated guess (to ~1e-8),
 ** and the margin is bilinear in a signed-distance table (errors stated in the
 ** README, measured by tests/unit/test_vrs_table.c). Outside the tables the
 ** direct model answers.
