@@ -46,6 +46,7 @@ static const vehicle_key vehicle_keys[] = {
     R("main.first_moment", main.first_moment, 1, 0, 1e6, 1),
     R("main.flap_spring", main.flap_spring, 1, 0, 1e9, 1),
     R("main.shaft_tilt_deg", shaft_tilt, DEG, -30, 30, 1),
+    R("main.rated_power", rated_power, 1, 0, 1e8, 0),
     R("main.hub_x", main.hub_b[0], 1, -20, 20, 1),
     R("main.hub_y", main.hub_b[1], 1, -20, 20, 0),
     R("main.hub_z", main.hub_b[2], 1, -20, 20, 1),

@@ -41,6 +41,7 @@ struct vehicle {
     double shaft_tilt;         /* main shaft forward tilt [rad] */
     double tail_cant;          /* tail rotor shaft tilt up from body y [rad] */
     double tail_gear_ratio;    /* tail rotor speed / main rotor speed */
+    double rated_power;        /* power whose torque at 100 % rotor speed is 100 % torque [W]; 0: none */
     inflow_params inflow_main, inflow_tail;
     surface_params htail, fin;
     fuselage_params fuselage;

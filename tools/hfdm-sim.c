@@ -74,6 +74,8 @@ static const char *const usage =
 "vertical speed (up positive); pitch_deg, roll_deg, heading_deg attitudes;\n"
 "p_dps, q_dps, r_dps body rates; nz_g load factor (specific force along -z body);\n"
 "coll_pct, lon_pct, lat_pct, ped_pct control positions; nr_pct rotor speed;\n"
+"torque_pct main rotor torque over that of the vehicle's main.rated_power (empty\n"
+"if the file has none);\n"
 "gw_kg gross weight; wow weight on skids (0/1); skid_load_pct gear load over\n"
 "weight; nu_fpm main rotor induced velocity; vh_fpm hover induced velocity at the\n"
 "current thrust and density (the VRS functions' scale); vrs_x, vrs_z the edgewise\n"
@@ -185,11 +187,11 @@ static int parse_args(int argc, char **argv, options *o)
     return 0;
 }
 
-#define NCOLS 31
+#define NCOLS 32
 static const char *const columns[NCOLS] = {
     "t_s", "lat_deg", "lon_deg", "alt_press_ft", "hagl_ft", "tas_kt", "gs_kt", "vs_fpm",
     "pitch_deg", "roll_deg", "heading_deg", "p_dps", "q_dps", "r_dps", "nz_g",
-    "coll_pct", "lon_pct", "lat_pct", "ped_pct", "nr_pct", "gw_kg", "wow", "skid_load_pct",
+    "coll_pct", "lon_pct", "lat_pct", "ped_pct", "nr_pct", "torque_pct", "gw_kg", "wow", "skid_load_pct",
     "nu_fpm", "vh_fpm", "vrs_x", "vrs_z", "vrs_margin_fpm", "in_vrs", "x_m", "y_m" };
 
 /* One output row of recorder parameters. */
@@ -224,6 +226,8 @@ static void record(const heli *h, const options *o, double t, const double *y, d
     *r++ = out.load_factor;
     for (int c = 0; c < CTRL_N; c++) *r++ = out.controls[c];
     *r++ = 100 * h->rotor_speed;
+    /* Main rotor torque against the torque of the rated power at 100 % Nr. */
+    *r++ = v->rated_power > 0 ? 100 * out.main.torque * v->main.omega / v->rated_power : NAN;
     *r++ = v->mass;
     *r++ = normal > 0 ? 1 : 0;
     *r++ = 100 * normal / (v->mass * h->env.g);
@@ -282,10 +286,17 @@ static int writer_open(writer *w, const options *o)
 static int writer_row(writer *w, const double row[NCOLS])
 {
     if (w->csv) {
-        for (int i = 0; i < NCOLS; i++) fprintf(w->csv, "%.6f%s", row[i] + 0.0, i + 1 < NCOLS ? "," : "\n");
+        /* A value the vehicle cannot give (NAN) is an empty field, as recorders mask. */
+        for (int i = 0; i < NCOLS; i++) {
+            if (!isnan(row[i])) fprintf(w->csv, "%.6f", row[i] + 0.0);
+            fputs(i + 1 < NCOLS ? "," : "\n", w->csv);
+        }
         return 0;
     }
-    for (int i = 0; i < NCOLS; i++) sqlite3_bind_double(w->ins, i + 2, row[i]);
+    for (int i = 0; i < NCOLS; i++) {
+        if (isnan(row[i])) sqlite3_bind_null(w->ins, i + 2);
+        else sqlite3_bind_double(w->ins, i + 2, row[i]);
+    }
     int rc = sqlite3_step(w->ins);
     sqlite3_reset(w->ins);
     if (rc != SQLITE_DONE) { fprintf(stderr, "hfdm-sim: insert: %s\n", sqlite3_errmsg(w->db)); return -1; }

@@ -19,7 +19,7 @@ hdr=$(head -1 "$tmp/a.csv")
 ok "every column names its unit" '! tr , "\n" <<<"$hdr" | grep -qvE "_(s|deg|ft|kt|fpm|dps|g|pct|kg|m)$|^wow$|^in_vrs$|^vrs_[xz]$"'
 ok "recorder columns present" 'grep -q "tas_kt" <<<"$hdr" && grep -q "vs_fpm" <<<"$hdr" && grep -q "nu_fpm,vh_fpm" <<<"$hdr"'
 # Weight on skids throughout the ground run.
-ok "weight on skids on the ground" '[ "$(cut -d, -f22 "$tmp/a.csv" | tail -n +2 | sort -u)" = "1.000000" ]'
+ok "weight on skids on the ground" '[ "$(cut -d, -f23 "$tmp/a.csv" | tail -n +2 | sort -u)" = "1.000000" ]'
 
 "$SIM" --height 300 --duration 5 --rate 1 --out "$tmp/h.csv"
 alt0=$(sed -n 2p "$tmp/h.csv" | cut -d, -f4); alt5=$(tail -1 "$tmp/h.csv" | cut -d, -f4)
