@@ -73,9 +73,15 @@ int main(void)
         CHECK(rc == -1 && strstr(err, bad[i].want) && strstr(err, "test_variant.txt"),
               "bad input '%.*s' -> error naming file and key: %s", (int)strcspn(bad[i].line, "\n"), bad[i].line, err);
     }
-    /* The line number is the offending line's. */
+    /* The line number is the offending line's: appended after the file's last. */
     static struct vehicle w;
+    int lines = 0;
+    FILE *f = fopen("lut/vehicles/bo105.txt", "r");
+    for (int c; f && (c = fgetc(f)) != EOF;) lines += c == '\n';
+    if (f) fclose(f);
+    char want[64];
+    snprintf(want, sizeof want, ":%d: tail.cant_deg: not a number", lines + 1);
     load_variant(&w, NULL, "tail.cant_deg = lots\n", err, sizeof err);
-    CHECK(strstr(err, ":185: tail.cant_deg: not a number") != NULL, "the error names the line (%s)", err);
+    CHECK(strstr(err, want) != NULL, "the error names the line (%s)", err);
     return CHECK_DONE();
 }
