@@ -33,5 +33,6 @@ int hfdm_arg_double(sqlite3_value *v, double *out);
 int hfdm_register_vrs(sqlite3 *db);
 int hfdm_register_units(sqlite3 *db);
 int hfdm_register_rollover(sqlite3 *db);
+int hfdm_register_events(sqlite3 *db);
 
 #endif

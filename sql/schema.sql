@@ -1,4 +1,4 @@
--- schema.sql: the hfdm flight data schema (version 1).
+-- schema.sql: the hfdm flight data schema (version 2).
 --
 --   sqlite3 flights.db < sql/schema.sql      (hfdm-import runs it itself)
 --
@@ -9,6 +9,17 @@
 -- constraint failed: hfdm_schema_newer_than_this_script). A later version that
 -- changes a table adds its migration here, guarded by user_version.
 --
+-- Version 2 (issue 5): event definitions are SQL expressions (condition and
+-- quantity over view sample_derived) with caution / warning / critical
+-- thresholds, detected in one pass per flight by hfdm_detect() (ext/events.c);
+-- table event gains duration and level_name. The upgrade from version 1 is
+-- the block "event definitions and events" below: it runs on every version
+-- (a SQL script has no IF) and is written so that it maps a version-1 table
+-- and copies a version-2 one unchanged; samples, flights, vehicles are not
+-- touched. Views event_sample and event_detected of version 1 are dropped
+-- (one pass per definition; hfdm_detect replaces them) and so is table
+-- event_quantity (quantities are now expressions).
+--
 -- Units: SI throughout (m, m/s, rad, rad/s, kg, K, s; ratios as plain numbers,
 -- 1 = 100 %), except latitude and longitude in degrees (WGS 84), which is
 -- what every map and KML reader expects. NULL is a masked or missing value.
@@ -16,9 +27,12 @@
 -- Views marked [ext] call functions of the hfdm extension (isa_density,
 -- hover_induced_velocity, vrs_margin, in_vrs): they can be created without
 -- it but only read with it loaded. The other views are plain SQL.
+--
+-- The rebuild of event_definition and event keeps every row and id, but not
+-- triggers or indexes someone else added to those two tables.
 
 CREATE TEMP TABLE IF NOT EXISTS hfdm_schema_guard (
-    version INTEGER CONSTRAINT hfdm_schema_newer_than_this_script CHECK (version <= 1)
+    version INTEGER CONSTRAINT hfdm_schema_newer_than_this_script CHECK (version <= 2)
 );
 INSERT INTO temp.hfdm_schema_guard SELECT user_version FROM pragma_user_version;
 DROP TABLE temp.hfdm_schema_guard;
@@ -134,62 +148,119 @@ CREATE TABLE IF NOT EXISTS sample (
     PRIMARY KEY (flight, t)
 ) WITHOUT ROWID;
 
--- The quantities an event definition can test (computed by view
--- event_sample), with their units; upserted, so that a new version of this
--- script can add some without rebuilding event_definition.
-CREATE TABLE IF NOT EXISTS event_quantity (
-    name        TEXT PRIMARY KEY,
-    unit        TEXT NOT NULL,
-    description TEXT NOT NULL
-);
-INSERT INTO event_quantity (name, unit, description) VALUES
-    ('vrs_margin',      'm/s',   'distance to Johnson''s VRS region scaled by vh, negative inside'),
-    ('vrs_margin_norm', '1',     'the same in units of vh (0.2: the risk band of open FDM systems)'),
-    ('in_vrs',          '1',     '1 inside the VRS region, else 0'),
-    ('descent_rate',    'm/s',   'minus the vertical speed'),
-    ('low_speed_descent_rate', 'm/s', 'descent rate while IAS (else vx) is below 30 kt and torque above 20 %, else 0: the POLARIS / flight manual VRS stand-in'),
-    ('vx',              'm/s',   'air-relative horizontal speed (sample_derived)'),
-    ('ias',             'm/s',   'indicated airspeed'),
-    ('ground_speed',    'm/s',   'ground speed'),
-    ('height',          'm',     'height above ground (sample_phase)'),
-    ('pitch',           'rad',   'pitch attitude'),
-    ('abs_pitch',       'rad',   'magnitude of the pitch attitude'),
-    ('roll',            'rad',   'roll attitude'),
-    ('abs_roll',        'rad',   'magnitude of the roll attitude'),
-    ('yaw_rate',        'rad/s', 'body yaw rate'),
-    ('abs_yaw_rate',    'rad/s', 'magnitude of the body yaw rate'),
-    ('nz',              '1',     'normal load factor'),
-    ('rotor_speed',     '1',     'main rotor speed, 1 = 100 %'),
-    ('torque',          '1',     'torque, 1 = 100 %')
-ON CONFLICT (name) DO UPDATE SET unit = excluded.unit, description = excluded.description;
-
--- What counts as an event: a quantity of event_quantity compared with a
--- threshold for at least min_duration seconds (EASA: operator- and
--- type-specific limits, several levels). Thresholds live here so that they
--- can change without re-importing anything.
+------------------------------------------ event definitions and events
+-- What counts as an event (EASA: operator- and type-specific limits, several
+-- levels; POLARIS: measurement first, thresholds applied afterwards, so that a
+-- limit changes without re-importing anything).
+--
+-- A sample of a flight HOLDS for a definition when the flight's vehicle is
+-- the definition's (or it names none), the sample's phase is the
+-- definition's (or it names none), the condition is true (NULL: no
+-- condition; a NULL result is false) and the quantity is a number at or
+-- beyond the caution threshold: quantity >= caution when peak is 'max',
+-- quantity <= caution when peak is 'min'. Successive holding samples no more
+-- than max_gap seconds apart belong to one run (so max_gap = the sampling
+-- interval allows no gap; a false, masked or missing sample is a gap). A run
+-- is an event when its last minus first holding sample time is at least
+-- min_duration. Its peak is the most severe quantity of its holding samples
+-- (highest for 'max', lowest for 'min'; the first on a tie), and its level
+-- the highest threshold the peak reaches: 1 caution, 2 warning, 3 critical
+-- (a NULL threshold is not used). Conditions and quantities are SQL
+-- expressions over the columns of view sample_derived (every sample column,
+-- height, on_ground, phase, vehicle, rho, mass, vx, vz, vh, vrs_margin,
+-- vrs_margin_norm, in_vrs, ...), in SI units; hfdm_detect() runs them.
+-- A database without them gets the columns both versions share, so that
+-- the upgrade below has something to copy.
 CREATE TABLE IF NOT EXISTS event_definition (
+    name TEXT PRIMARY KEY, description TEXT, quantity TEXT NOT NULL, min_duration REAL,
+    max_gap REAL, phase TEXT, vehicle TEXT);
+CREATE TABLE IF NOT EXISTS event (
+    id INTEGER PRIMARY KEY, flight INTEGER, definition TEXT, level INTEGER, t_start REAL,
+    t_end REAL, samples INTEGER, peak REAL, t_peak REAL, lat REAL, lon REAL, review TEXT,
+    note TEXT);
+
+-- The upgrade (version 1 to 2) and its harmless repetition: both tables are
+-- copied out with the union of the columns of both versions (a NATURAL LEFT
+-- JOIN with a row of NULLs supplies the columns a version lacks: a column the
+-- table has is taken from the table), rebuilt, and filled again. A version-1
+-- definition (comparison is set) becomes: its quantity name the expression of
+-- that quantity, peak max for > and >=, min for < and <=, caution its
+-- threshold, warning and critical the same threshold up to its level, so its
+-- events keep their level. (Comparisons become inclusive.)
+CREATE TEMP TABLE hfdm_old_definition AS
+SELECT name, description, source, condition, quantity, unit, peak, caution, warning, critical,
+       min_duration, max_gap, phase, vehicle, comparison, threshold, level
+FROM main.event_definition NATURAL LEFT JOIN (
+    SELECT NULL AS source, NULL AS condition, NULL AS unit, NULL AS peak, NULL AS caution,
+           NULL AS warning, NULL AS critical, NULL AS comparison, NULL AS threshold,
+           NULL AS level) AS absent;
+CREATE TEMP TABLE hfdm_old_event AS
+SELECT id, flight, definition, level, t_start, t_end, samples, peak, t_peak, lat, lon, review, note
+FROM main.event;
+DROP VIEW IF EXISTS event_detected;   -- version 1's, which read event_definition
+DROP VIEW IF EXISTS event_sample;
+DROP TABLE main.event;
+DROP TABLE main.event_definition;
+DROP TABLE IF EXISTS main.event_quantity;
+
+
+CREATE TABLE main.event_definition (
     name          TEXT PRIMARY KEY,
     description   TEXT,
-    quantity      TEXT NOT NULL,           -- a name of event_quantity (checked by triggers)
-    comparison    TEXT NOT NULL CHECK (comparison IN ('<', '<=', '>', '>=')),
-    threshold     REAL NOT NULL,           -- in the quantity's unit (event_quantity)
+    source        TEXT,                  -- where the definition comes from
+    condition     TEXT,                  -- SQL expression over sample_derived, or NULL
+    quantity      TEXT NOT NULL,         -- SQL expression whose peak is measured
+    unit          TEXT,                  -- of the quantity and the thresholds (informative)
+    peak          TEXT NOT NULL DEFAULT 'max' CHECK (peak IN ('max', 'min')),
+    caution       REAL NOT NULL,         -- level 1 threshold
+    warning       REAL,                  -- level 2, NULL: unused
+    critical      REAL,                  -- level 3, NULL: unused
     min_duration  REAL NOT NULL DEFAULT 0 CHECK (min_duration >= 0),  -- s
-    max_gap       REAL NOT NULL DEFAULT 2 CHECK (max_gap > 0),  -- s; a longer gap ends a run
-    level         INTEGER NOT NULL DEFAULT 1 CHECK (level IN (1, 2, 3)), -- low, medium, high
+    max_gap       REAL NOT NULL DEFAULT 1 CHECK (max_gap >= 0),       -- s
     phase         TEXT CHECK (phase IN ('ground', 'taxi', 'hover', 'airborne')), -- NULL: any
-    vehicle       TEXT REFERENCES vehicle (vehicle)   -- NULL: every vehicle
+    vehicle       TEXT REFERENCES vehicle (vehicle),                 -- NULL: every vehicle
+    CONSTRAINT event_definition_thresholds_in_order CHECK (
+        CASE peak WHEN 'max' THEN coalesce(warning >= caution, 1)
+                                  AND coalesce(critical >= coalesce(warning, caution), 1)
+                  ELSE coalesce(warning <= caution, 1)
+                       AND coalesce(critical <= coalesce(warning, caution), 1) END)
 );
+INSERT INTO main.event_definition (name, description, source, condition, quantity, unit, peak,
+                                   caution, warning, critical, min_duration, max_gap, phase,
+                                   vehicle)
+SELECT name, description,
+       CASE WHEN comparison IS NULL THEN source ELSE 'schema version 1' END,
+       condition,
+       CASE WHEN comparison IS NULL THEN quantity
+            ELSE CASE quantity
+                WHEN 'descent_rate' THEN '-vz'
+                WHEN 'low_speed_descent_rate' THEN
+                    'CASE WHEN coalesce(ias, vx) < 15.4333 AND torque > 0.2 THEN -vz '
+                    || 'WHEN coalesce(ias, vx) >= 15.4333 OR torque <= 0.2 THEN 0 END'
+                WHEN 'abs_pitch' THEN 'abs(pitch)'
+                WHEN 'abs_roll' THEN 'abs(roll)'
+                WHEN 'yaw_rate' THEN 'r'
+                WHEN 'abs_yaw_rate' THEN 'abs(r)'
+                ELSE quantity END END,
+       unit,
+       CASE WHEN comparison IS NULL THEN peak WHEN comparison IN ('>', '>=') THEN 'max' ELSE 'min' END,
+       CASE WHEN comparison IS NULL THEN caution ELSE threshold END,
+       CASE WHEN comparison IS NULL THEN warning WHEN level >= 2 THEN threshold END,
+       CASE WHEN comparison IS NULL THEN critical WHEN level >= 3 THEN threshold END,
+       min_duration, max_gap, phase, vehicle
+FROM temp.hfdm_old_definition;
 
--- Detected events, materialized from event_detected (sql/detect-events.sql),
--- with the review workflow of FDM programmes.
-CREATE TABLE IF NOT EXISTS event (
+-- Detected events (hfdm_detect()), with the review workflow of FDM
+-- programmes. Re-detection replaces a flight's events whose review is 'new'
+-- and keeps the others (updated in place when found again).
+CREATE TABLE main.event (
     id          INTEGER PRIMARY KEY,
     flight      INTEGER NOT NULL REFERENCES flight (id) ON DELETE CASCADE,
     definition  TEXT NOT NULL REFERENCES event_definition (name) ON DELETE CASCADE,
-    level       INTEGER NOT NULL,
-    t_start     REAL NOT NULL,
-    t_end       REAL NOT NULL,
-    samples     INTEGER NOT NULL,
+    level       INTEGER NOT NULL CHECK (level BETWEEN 1 AND 3),
+    t_start     REAL NOT NULL,  -- first holding sample
+    t_end       REAL NOT NULL,  -- last holding sample
+    samples     INTEGER NOT NULL,  -- holding samples
     peak        REAL,           -- the most severe value of the quantity
     t_peak      REAL,
     lat         REAL,           -- position at the peak
@@ -197,23 +268,61 @@ CREATE TABLE IF NOT EXISTS event (
     review      TEXT NOT NULL DEFAULT 'new'
                 CHECK (review IN ('new', 'validated', 'false alarm', 'crew contacted')),
     note        TEXT,
+    duration    REAL GENERATED ALWAYS AS (t_end - t_start) VIRTUAL,   -- s
+    level_name  TEXT GENERATED ALWAYS AS
+                (CASE level WHEN 1 THEN 'caution' WHEN 2 THEN 'warning' WHEN 3 THEN 'critical' END) VIRTUAL,
     UNIQUE (flight, definition, t_start)
 );
+INSERT INTO main.event (id, flight, definition, level, t_start, t_end, samples, peak, t_peak,
+                        lat, lon, review, note)
+SELECT id, flight, definition, level, t_start, t_end, samples, peak, t_peak, lat, lon, review, note
+FROM temp.hfdm_old_event;
 CREATE INDEX IF NOT EXISTS event_by_definition ON event (definition, flight);
+DROP TABLE temp.hfdm_old_definition;
+DROP TABLE temp.hfdm_old_event;
 
-DROP TRIGGER IF EXISTS event_definition_quantity_insert;
-DROP TRIGGER IF EXISTS event_definition_quantity_update;
-CREATE TRIGGER event_definition_quantity_insert BEFORE INSERT ON event_definition
-WHEN NEW.quantity NOT IN (SELECT name FROM event_quantity)
-BEGIN SELECT RAISE(ABORT, 'event_definition: unknown quantity (see table event_quantity)'); END;
-CREATE TRIGGER event_definition_quantity_update BEFORE UPDATE OF quantity ON event_definition
-WHEN NEW.quantity NOT IN (SELECT name FROM event_quantity)
-BEGIN SELECT RAISE(ABORT, 'event_definition: unknown quantity (see table event_quantity)'); END;
-
--- Room for later issues: rollover boundaries and time-to-rollover columns
--- go in tables of their own keyed by vehicle, not into sample.
+-- The tables of the rollover boundary (hfdm-sweep fills them), created here
+-- empty, exactly as sql/rollover.sql does, so that an event definition can
+-- ask whether a vehicle has a boundary before calling rollover_ttc().
+CREATE TABLE IF NOT EXISTS rollover_sweep (
+    sweep               TEXT PRIMARY KEY,
+    vehicle             TEXT NOT NULL,
+    taxi_speed_mps      REAL NOT NULL,
+    t_apply_s           REAL NOT NULL,
+    t_end_s             REAL NOT NULL,
+    roll_limit_deg      REAL NOT NULL,
+    roll_rate_limit_dps REAL NOT NULL,
+    yaw_rate_limit_dps  REAL NOT NULL,
+    slide_limit_mps     REAL NOT NULL,
+    coll_grid           TEXT NOT NULL,
+    cyc_grid            TEXT NOT NULL,
+    ped_grid            TEXT NOT NULL,
+    shard               TEXT,
+    points_total        INTEGER NOT NULL,
+    points_done         INTEGER NOT NULL,
+    model_version       TEXT NOT NULL,
+    created             TEXT NOT NULL,
+    updated             TEXT NOT NULL,
+    run_time_s          REAL NOT NULL
+);
+CREATE TABLE IF NOT EXISTS rollover_boundary (
+    sweep             TEXT NOT NULL REFERENCES rollover_sweep(sweep),
+    vehicle           TEXT NOT NULL,
+    coll              REAL NOT NULL,
+    cyc               REAL NOT NULL,
+    ped               REAL NOT NULL,
+    ttc               REAL,
+    cause             TEXT,
+    max_roll_deg      REAL,
+    max_roll_rate_dps REAL,
+    max_yaw_rate_dps  REAL,
+    status            TEXT NOT NULL CHECK (status IN ('ok', 'failed')),
+    message           TEXT,
+    PRIMARY KEY (sweep, coll, cyc, ped)
+) WITHOUT ROWID;
 
 ------------------------------------------------------------------ views
+DROP VIEW IF EXISTS vrs_comparison;
 DROP VIEW IF EXISTS flight_kml;
 DROP VIEW IF EXISTS fleet_event_rate;
 DROP VIEW IF EXISTS event_detected;
@@ -330,75 +439,6 @@ FROM (SELECT *,
 CREATE VIEW sample_air AS
 SELECT flight, t, vehicle, rho, mass, mass_source, vx, vx_source, vz, vh FROM sample_derived;
 
--- [ext] Each sample against each event definition that applies to it
--- (vehicle and phase), with the value of the definition's quantity and
--- whether it meets the condition (hit: 1, 0, or NULL when masked); n numbers
--- the flight's samples in time order, all of them, whatever the definition.
-CREATE VIEW event_sample AS
-SELECT definition, flight, t, n, lat, lon, phase, value, level, min_duration, max_gap,
-       CASE comparison WHEN '<' THEN value < threshold WHEN '<=' THEN value <= threshold
-                       WHEN '>' THEN value > threshold WHEN '>=' THEN value >= threshold END AS hit,
-       CASE WHEN comparison IN ('<', '<=') THEN -value ELSE value END AS severity
-FROM (SELECT e.name AS definition, e.comparison, e.threshold, e.level, e.min_duration, e.max_gap,
-             d.flight, d.t, d.n, d.lat, d.lon, d.phase,
-             CASE e.quantity
-                 WHEN 'vrs_margin' THEN d.vrs_margin
-                 WHEN 'vrs_margin_norm' THEN d.vrs_margin / d.vh
-                 WHEN 'in_vrs' THEN d.in_vrs
-                 WHEN 'descent_rate' THEN -d.vz
-                 WHEN 'low_speed_descent_rate' THEN
-                     CASE WHEN coalesce(d.ias, d.vx) < 15.4333 AND d.torque > 0.2 THEN -d.vz
-                          WHEN coalesce(d.ias, d.vx) >= 15.4333 OR d.torque <= 0.2 THEN 0 END
-                 WHEN 'vx' THEN d.vx
-                 WHEN 'ias' THEN d.ias
-                 WHEN 'ground_speed' THEN d.ground_speed
-                 WHEN 'height' THEN d.height
-                 WHEN 'pitch' THEN d.pitch
-                 WHEN 'abs_pitch' THEN abs(d.pitch)
-                 WHEN 'roll' THEN d.roll
-                 WHEN 'abs_roll' THEN abs(d.roll)
-                 WHEN 'yaw_rate' THEN d.r
-                 WHEN 'abs_yaw_rate' THEN abs(d.r)
-                 WHEN 'nz' THEN d.nz
-                 WHEN 'rotor_speed' THEN d.rotor_speed
-                 WHEN 'torque' THEN d.torque
-             END AS value
-      FROM event_definition e
-      JOIN (SELECT flight, t, lat, lon, phase, vehicle, vrs_margin, vh, in_vrs, vz, vx, ias,
-                   ground_speed, height, pitch, roll, r, nz, rotor_speed, torque,
-                   row_number() OVER (PARTITION BY flight ORDER BY t) AS n
-            FROM sample_derived) d ON (e.vehicle IS NULL OR e.vehicle = d.vehicle)
-                           AND (e.phase IS NULL OR e.phase = d.phase));
-
--- [ext] Events: runs of consecutive samples that meet a definition, a run
--- ending at the first sample that does not (a masked one, or one of another
--- phase, included) or at a gap in time longer than max_gap; kept when last -
--- first sample time >= min_duration. The peak is the most severe value;
--- position at the peak. Only the hits enter the window passes: a run is a
--- stretch of consecutive sample numbers n.
-CREATE VIEW event_detected AS
-WITH hits AS (
-    SELECT * FROM event_sample WHERE hit IS 1
-), marked AS (
-    SELECT *, (lag(n) OVER w IS NULL OR n - lag(n) OVER w > 1 OR t - lag(t) OVER w > max_gap)
-                  AS starts
-    FROM hits
-    WINDOW w AS (PARTITION BY definition, flight ORDER BY n)
-), runs AS (
-    SELECT *, sum(starts) OVER (PARTITION BY definition, flight ORDER BY n
-                                ROWS UNBOUNDED PRECEDING) AS run
-    FROM marked
-), ranked AS (
-    SELECT *, min(t) OVER r AS t_start, max(t) OVER r AS t_end, count(*) OVER r AS samples,
-           row_number() OVER (PARTITION BY definition, flight, run ORDER BY severity DESC, t) AS rank
-    FROM runs
-    WINDOW r AS (PARTITION BY definition, flight, run)
-)
-SELECT flight, definition, level, t_start, t_end, t_end - t_start AS duration, samples,
-       value AS peak, t AS t_peak, lat, lon
-FROM ranked
-WHERE rank = 1 AND t_end - t_start >= min_duration;
-
 -- Plain: events per 100 flight hours by definition and vehicle (fleet
 -- statistics), over the flights in the database; false alarms left out.
 CREATE VIEW fleet_event_rate AS
@@ -457,5 +497,22 @@ SELECT f.id AS flight, f.name,
 FROM flight f JOIN esc ON esc.flight = f.id
 LEFT JOIN track ON track.flight = f.id LEFT JOIN marks ON marks.flight = f.id;
 
-PRAGMA user_version = 1;
+-- Plain: the two VRS approaches side by side, as the paper compares them:
+-- each event of the model ('vrs': inside Johnson's region scaled by vh) and of
+-- the traditional rule ('vrs_rule': descent below translational lift with
+-- power) paired with the overlapping event of the other, if any. found_by is
+-- 'both', 'model only' or 'rule only' (the paper's point: the rule also flags
+-- normal steep approaches that the scaled boundary leaves alone).
+CREATE VIEW vrs_comparison AS
+WITH model AS (SELECT * FROM event WHERE definition = 'vrs'),
+     rule AS (SELECT * FROM event WHERE definition = 'vrs_rule')
+SELECT coalesce(m.flight, r.flight) AS flight, f.name,
+       CASE WHEN m.id IS NULL THEN 'rule only' WHEN r.id IS NULL THEN 'model only'
+            ELSE 'both' END AS found_by,
+       m.t_start AS vrs_start, m.t_end AS vrs_end, m.level AS vrs_level, m.peak AS vrs_peak,
+       r.t_start AS rule_start, r.t_end AS rule_end, r.level AS rule_level, r.peak AS rule_peak
+FROM model m FULL JOIN rule r ON r.flight = m.flight AND r.t_start <= m.t_end AND r.t_end >= m.t_start
+JOIN flight f ON f.id = coalesce(m.flight, r.flight);
+
+PRAGMA user_version = 2;
 COMMIT;

@@ -26,7 +26,7 @@ static const char builtin_schema[] = {
 #include "schema_sql.h"
 };
 
-#define SCHEMA_VERSION 1
+#define SCHEMA_VERSION 2
 #define MAX_PARAMS 64
 
 static const char usage_text[] =

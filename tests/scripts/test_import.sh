@@ -67,9 +67,9 @@ same "bad --on-unsorted" "$err" "hfdm-import: --on-unsorted: 'ignore' is not rej
 run -m $MAP "$DB" $D/good.csv
 same "good.csv imported" "$status" 0
 same "good.csv summary" "$out" "$D/good.csv: flight 'good': 10 samples, t 0 to 9 s, 0 masked values (0 blank or NaN, 0 out of range), 0 duplicates merged, 0 rows reordered"
-same "schema version recorded" "$(q 'PRAGMA user_version')" 1
+same "schema version recorded" "$(q 'PRAGMA user_version')" 2
 same "schema tables" "$(q "SELECT group_concat(name, ' ') FROM (SELECT name FROM sqlite_schema WHERE type = 'table' ORDER BY name)")" \
-     "event event_definition event_quantity flight parameter sample vehicle"
+     "event event_definition flight parameter rollover_boundary rollover_sweep sample vehicle"
 same "every parameter is a sample column" \
      "$(q "SELECT count(*) FROM parameter WHERE name NOT IN (SELECT name FROM pragma_table_info('sample'))")" 0
 same "every sample column but flight, t is a parameter" \
@@ -96,13 +96,13 @@ same "plain views need no extension" \
 same "extension views need the extension" "$(q "SELECT vh FROM sample_air" 2>&1)" \
      "Error: in prepare, no such function: isa_density"
 
-same "event definitions: unknown quantity refused" \
-     "$(q "INSERT INTO event_definition (name, quantity, comparison, threshold) VALUES ('x', 'speed', '>', 1)" 2>&1)" \
-     "Error: stepping, event_definition: unknown quantity (see table event_quantity) (19)"
-q "INSERT INTO event_definition (name, quantity, comparison, threshold) VALUES ('x', 'ias', '>', 1)"
-same "event definitions: unknown quantity refused on update" \
-     "$(q "UPDATE event_definition SET quantity = 'airspeed' WHERE name = 'x'" 2>&1)|$(q "SELECT quantity FROM event_definition WHERE name = 'x'")" \
-     "Error: stepping, event_definition: unknown quantity (see table event_quantity) (19)|ias"
+same "event definitions: thresholds out of order refused" \
+     "$(q "INSERT INTO event_definition (name, quantity, caution, warning) VALUES ('x', 'ias', 2, 1)" 2>&1)" \
+     "Error: stepping, CHECK constraint failed: event_definition_thresholds_in_order (19)"
+q "INSERT INTO event_definition (name, quantity, caution, warning) VALUES ('x', 'ias', 1, 2)"
+same "event definitions: thresholds out of order refused on update" \
+     "$(q "UPDATE event_definition SET peak = 'min' WHERE name = 'x'" 2>&1)|$(q "SELECT peak FROM event_definition WHERE name = 'x'")" \
+     "Error: stepping, CHECK constraint failed: event_definition_thresholds_in_order (19)|max"
 q "DELETE FROM event_definition WHERE name = 'x'"
 
 # --- masked values: blank, NaN, NA, N/A, NULL; out of range (incl. below 0 K, inf, WOW 2)
@@ -221,7 +221,7 @@ q "INSERT INTO vehicle (vehicle, rotor_radius, blades, empty_mass, max_gross_mas
 run -m $MAP --vehicle Bo105 --tail D-HXYZ --takeoff-mass 2200 "$DB" $D/good.csv
 id1=$(q "SELECT id FROM flight WHERE name = 'good'")
 total1=$(q "SELECT count(*) FROM sample")
-q "INSERT INTO event_definition (name, quantity, comparison, threshold) VALUES ('t', 'roll', '>', 0)"
+q "INSERT INTO event_definition (name, quantity, caution) VALUES ('t', 'roll', 0)"
 q "INSERT INTO event (flight, definition, level, t_start, t_end, samples) VALUES ($id1, 't', 1, 0, 1, 2)"
 run -m $MAP "$DB" $D/good.csv
 same "re-import succeeds" "$status" 0
@@ -243,16 +243,16 @@ run -m $MAP -s tab "$DB" "$TMP/tabbed.tsv"
 same "tab separator" "$status|$(q "SELECT samples FROM flight WHERE name = 'tabbed'")" "0|10"
 before=$(q "SELECT count(*) FROM sample")
 sqlite3 -batch -bail "$DB" < sql/schema.sql
-same "schema.sql re-run on a full database is harmless" "$?|$(q "SELECT count(*) FROM sample")|$(q 'PRAGMA user_version')" "0|$before|1"
+same "schema.sql re-run on a full database is harmless" "$?|$(q "SELECT count(*) FROM sample")|$(q 'PRAGMA user_version')" "0|$before|2"
 same "schema.sql refuses a newer database" \
-     "$(sqlite3 -batch -bail "$TMP/new.db" 'PRAGMA user_version = 2' '.read sql/schema.sql' 2>&1 | sed 's/^.*: CHECK/CHECK/')" \
+     "$(sqlite3 -batch -bail "$TMP/new.db" 'PRAGMA user_version = 3' '.read sql/schema.sql' 2>&1 | sed 's/^.*: CHECK/CHECK/')" \
      "CHECK constraint failed: hfdm_schema_newer_than_this_script (19)"
+q "PRAGMA user_version = 3"
+refused "importer refuses a newer database" 2 "hfdm-import: the database has schema version 3, newer than this program's 2" -m $MAP "$DB" $D/good.csv
 q "PRAGMA user_version = 2"
-refused "importer refuses a newer database" 2 "hfdm-import: the database has schema version 2, newer than this program's 1" -m $MAP "$DB" $D/good.csv
-q "PRAGMA user_version = 1"
 refused "unreadable --schema" 2 "hfdm-import: $TMP/nonexistent.sql: cannot read the schema: No such file or directory" \
     -m $MAP --schema "$TMP/nonexistent.sql" "$DB" $D/good.csv
-sqlite3 "$TMP/other.db" 'PRAGMA user_version = 1; CREATE TABLE sample(x);'
+sqlite3 "$TMP/other.db" 'PRAGMA user_version = 2; CREATE TABLE sample(x);'
 run -m $MAP "$TMP/other.db" $D/good.csv
 same "not an hfdm database" "$status|$err" "2|hfdm-import: not an hfdm database: no such table: parameter"
 

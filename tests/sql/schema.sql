@@ -80,28 +80,31 @@ SELECT 5, t, 500, 300, 2, 2,
        CASE WHEN t BETWEEN 2 AND 5 THEN -7 - (t = 4) WHEN t = 9 THEN -8 WHEN t IN (12, 13, 18, 19) THEN -8 ELSE 0 END,
        0, 47 + t / 1000.0, 11
 FROM n WHERE t NOT IN (14, 15, 16, 17);
-INSERT INTO event_definition (name, quantity, comparison, threshold, min_duration, level)
-VALUES ('vrs', 'in_vrs', '>=', 1, 1, 3),
-       ('descent', 'descent_rate', '>', 5, 0, 2),
-       ('vrs on ground', 'in_vrs', '>=', 1, 0, 1);
+INSERT INTO event_definition (name, condition, quantity, peak, caution, warning, critical,
+                              min_duration, max_gap)
+VALUES ('vrs', 'in_vrs = 1', 'vrs_margin_norm', 'min', 0, -0.1, -0.3, 1, 1),
+       ('descent', NULL, '-vz', 'max', 5, 7.5, NULL, 0, 1),
+       ('vrs on ground', 'in_vrs = 1', 'vrs_margin_norm', 'min', 0, NULL, NULL, 0, 1);
 UPDATE event_definition SET phase = 'ground' WHERE name = 'vrs on ground';
+SELECT 'hfdm_detect: all flights', hfdm_detect() = 8;
 
 SELECT 'events: the long run, the gap splits the third',
        group_concat(t_start || '-' || t_end, ' ') = '2.0-5.0 12.0-13.0 18.0-19.0'
-FROM (SELECT * FROM event_detected WHERE definition = 'vrs' AND flight = 5 ORDER BY t_start);
-SELECT 'events: min duration 0 keeps single samples', count(*) = 4 FROM event_detected WHERE definition = 'descent' AND flight = 5;
+FROM (SELECT * FROM event WHERE definition = 'vrs' AND flight = 5 ORDER BY t_start);
+SELECT 'events: min duration 0 keeps single samples', count(*) = 4 FROM event WHERE definition = 'descent' AND flight = 5;
 SELECT 'events: peak and where', peak = 8 AND t_peak = 4 AND abs(lat - 47.004) < 1e-12 AND samples = 4 AND level = 2
-FROM event_detected WHERE definition = 'descent' AND flight = 5 AND t_start = 2;
-SELECT 'events: phase filter', count(*) = 0 FROM event_detected WHERE definition = 'vrs on ground';
+       AND level_name = 'warning' AND duration = 3
+FROM event WHERE definition = 'descent' AND flight = 5 AND t_start = 2;
+SELECT 'events: phase filter', count(*) = 0 FROM event WHERE definition = 'vrs on ground';
 SELECT 'events: the sample flight 1 VRS sample (one sample, min 1 s) is no event',
-       count(*) = 0 FROM event_detected WHERE definition = 'vrs' AND flight = 1;
+       count(*) = 0 FROM event WHERE definition = 'vrs' AND flight = 1;
 
-.read sql/detect-events.sql
-SELECT 'detect-events.sql materializes', count(*) = 8 FROM event;
+SELECT 'hfdm_detect materializes', count(*) = 8 FROM event;
 UPDATE event SET review = 'validated', note = 'crew debriefed' WHERE definition = 'vrs' AND t_start = 2;
-.read sql/detect-events.sql
-SELECT 'detect-events.sql again: reviews kept, no duplicates',
-       count(*) = 8 AND sum(review = 'validated') = 1 FROM event;
+SELECT 'hfdm_detect again: reviews kept, no duplicates',
+       hfdm_detect() = 8 AND (SELECT count(*) FROM event) = 8
+       AND (SELECT sum(review = 'validated') FROM event) = 1
+       AND (SELECT note FROM event WHERE review = 'validated') = 'crew debriefed';
 SELECT 'kml: track and a placemark per event',
        (length(kml) - length(replace(kml, '<Placemark>', ''))) / length('<Placemark>') = 1 + 7
        AND instr(kml, '<coordinates>11.0000000,47.0000000,500.0 11.0000000,47.0010000,500.0 ') > 0
@@ -122,34 +125,17 @@ SELECT 'flight summary', samples IS NULL AND max_ias = 40 FROM flight_summary WH
 .read sql/events.sql
 .read sql/events.sql
 SELECT 'example vehicles', count(*) = 3 FROM vehicle;
-SELECT 'example event definitions (vrs defined already)', count(*) = 3 + 10 - 1 FROM event_definition;
+SELECT 'example event definitions (vrs defined already)', count(*) = 3 + 11 - 1 FROM event_definition;
 SELECT 'R22 rotor speed from the tip speed', abs(rotor_speed * 1.04 * rotor_radius - 212.8) < 0.05 FROM vehicle WHERE vehicle = 'R22';
-SELECT 'example definitions run', count(*) >= 0 FROM event_detected;
-
--- Every quantity of event_quantity has a value in event_sample (the CASE there
--- and the table agree), on a sample where every parameter is recorded.
-INSERT INTO flight (id, name, vehicle) VALUES (7, 'full', 'Bo105');
-INSERT INTO sample VALUES (7, 0, 47, 11, 500, 100, 400, 20, 21, 20, -3, 0.05, -0.1, 1, 0.1, 0.2, -0.3,
-                           1.1, 0.6, 0.5, 0.5, 0.5, 1.0, 0.8, 290, 2200, 0);
-INSERT INTO event_definition (name, quantity, comparison, threshold)
-SELECT 'all ' || name, name, '>', -1e300 FROM event_quantity;
-SELECT 'every event quantity is computed',
-       (SELECT count(*) FROM event_quantity) = 18
-       AND (SELECT count(value) FROM event_sample WHERE flight = 7 AND definition LIKE 'all %') = 18;
-SELECT 'abs quantities', (SELECT value FROM event_sample WHERE flight = 7 AND definition = 'all abs_yaw_rate') = 0.3
-       AND (SELECT value FROM event_sample WHERE flight = 7 AND definition = 'all yaw_rate') = -0.3;
+SELECT 'example definitions run', hfdm_detect() >= 0;
 
 -- A sample of another phase ends a run of a phase-bound definition.
 INSERT INTO flight (id, name, vehicle) VALUES (8, 'phase break', 'Bo105');
 INSERT INTO sample (flight, t, height_agl, ground_speed, vertical_speed, weight_on_skids) VALUES
     (8, 0, 50, 2, -6, 0), (8, 1, 50, 2, -6, 0), (8, 2, 50, 8, -6, 0), (8, 3, 50, 2, -6, 0), (8, 4, 50, 2, -6, 0);
-INSERT INTO event_definition (name, quantity, comparison, threshold, phase)
-VALUES ('hover descent', 'descent_rate', '>', 5, 'hover');
+INSERT INTO event_definition (name, quantity, caution, warning, phase, max_gap)
+VALUES ('hover descent', '-vz', 5, 6, 'hover', 1);
+SELECT 'one flight, one definition', hfdm_detect(8, 'hover descent') = 2;
 SELECT 'a phase change splits a run',
-       group_concat(t_start || '-' || t_end, ' ') = '0.0-1.0 3.0-4.0'
-FROM (SELECT * FROM event_detected WHERE definition = 'hover descent' AND flight = 8 ORDER BY t_start);
-SELECT 'low speed descent rate: slow and powered', (SELECT value FROM event_sample WHERE flight = 7 AND definition = 'all low_speed_descent_rate') = 0;
-UPDATE sample SET ias = 10, torque = 0.5 WHERE flight = 7;
-SELECT 'low speed descent rate: below 30 kt with power', (SELECT value FROM event_sample WHERE flight = 7 AND definition = 'all low_speed_descent_rate') = 3;
-UPDATE sample SET torque = NULL WHERE flight = 7;
-SELECT 'low speed descent rate: unknown torque', (SELECT value FROM event_sample WHERE flight = 7 AND definition = 'all low_speed_descent_rate') IS NULL;
+       group_concat(t_start || '-' || t_end || ':' || level, ' ') = '0.0-1.0:2 3.0-4.0:2'
+FROM (SELECT * FROM event WHERE definition = 'hover descent' AND flight = 8 ORDER BY t_start);

@@ -1,0 +1,550 @@
+#include <sqlite3ext.h>
+SQLITE_EXTENSION_INIT3
+/*
+** events.c: event detection in SQL, a thin layer over model/runs.c.
+**
+**   hfdm_detect([flight [, definition]])    detects events into table event;
+**                                           returns the number written
+**   run_start(condition, t [, max_gap]) OVER (PARTITION BY flight ORDER BY t)
+**                                           start time of the row's run
+**
+** hfdm_detect reads event_definition (sql/schema.sql, version 2) and, per
+** flight, runs ONE statement over view sample_derived that holds every
+** applicable definition as one column, CASE WHEN phase AND condition THEN
+** quantity END (so a quantity is computed only where its condition holds),
+** streams the flight's samples in time order once and feeds one run finder
+** per definition. The flight's unreviewed events (of the definition, if one
+** is named) are replaced; reviewed ones are kept and updated in place when
+** detected again. Everything is one savepoint: all or nothing.
+**
+** The conditions and quantities are SQL taken from a table and run on the
+** caller's connection, with the caller's privileges (an authorizer, a
+** read-only connection, trusted_schema apply as to any statement of the
+** caller). hfdm_detect therefore is SQLITE_DIRECTONLY: it cannot be called
+** from a view, a trigger or the schema, so a database cannot make a reader
+** run it. Each definition is prepared alone first, so an error names it.
+**
+** run_start is the analysts' tool for their own queries: the same runs for
+** any condition, in SQL. It depends on nothing but its arguments within the
+** window and has no side effect, hence DETERMINISTIC | INNOCUOUS.
+*/
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "hfdm_ext.h"
+#include "runs.h"
+
+/* ------------------------------------------------------------ hfdm_detect */
+
+typedef struct {
+    char *name, *condition, *quantity, *phase, *vehicle;
+    run_rule rule;
+} definition;
+
+typedef struct {
+    int def;            /* index into the definitions */
+    run_event ev;
+} found_event;
+
+typedef struct {
+    sqlite3 *db;
+    sqlite3_context *ctx;
+    definition *defs;
+    int n_defs;
+    found_event *found;
+    int n_found, cap_found;
+    char *error;        /* message for the caller, without the function name */
+} detector;
+
+static void detector_free(detector *d)
+{
+    for (int i = 0; i < d->n_defs; i++) {
+        sqlite3_free(d->defs[i].name);
+        sqlite3_free(d->defs[i].condition);
+        sqlite3_free(d->defs[i].quantity);
+        sqlite3_free(d->defs[i].phase);
+        sqlite3_free(d->defs[i].vehicle);
+    }
+    sqlite3_free(d->defs);
+    sqlite3_free(d->found);
+    sqlite3_free(d->error);
+}
+
+/* Sets d->error (once) from a printf format; returns SQLITE_ERROR. */
+static int fail(detector *d, const char *fmt, ...)
+{
+    if (!d->error) {
+        va_list ap;
+        va_start(ap, fmt);
+        d->error = sqlite3_vmprintf(fmt, ap);
+        va_end(ap);
+    }
+    return SQLITE_ERROR;
+}
+
+static char *column_copy(sqlite3_stmt *st, int c)
+{
+    const unsigned char *s = sqlite3_column_text(st, c);
+    return s ? sqlite3_mprintf("%s", s) : NULL;
+}
+
+static double column_number(sqlite3_stmt *st, int c)
+{
+    int type = sqlite3_column_type(st, c);
+    return type == SQLITE_INTEGER || type == SQLITE_FLOAT ? sqlite3_column_double(st, c) : NAN;
+}
+
+static int blank(const char *s)
+{
+    if (!s) return 1;
+    while (*s == ' ' || *s == '\t' || *s == '\n' || *s == '\r') s++;
+    return *s == 0;
+}
+
+/* Prepares "SELECT (condition), (quantity) FROM sample_derived" alone, so that
+** a bad expression is reported with the name of its definition, and refuses
+** anything but one read-only expression each. */
+static int validate(detector *d, const definition *def)
+{
+    char *sql = sqlite3_mprintf("SELECT (\n%s\n), (\n%s\n) FROM main.sample_derived",
+                                blank(def->condition) ? "1" : def->condition, def->quantity);
+    if (!sql) return SQLITE_NOMEM;
+    sqlite3_stmt *st = NULL;
+    const char *tail = NULL;
+    int rc = sqlite3_prepare_v2(d->db, sql, -1, &st, &tail);
+    if (rc != SQLITE_OK)
+        rc = fail(d, "definition '%s': %s", def->name, sqlite3_errmsg(d->db));
+    else if (!st || sqlite3_column_count(st) != 2 || !blank(tail) || !sqlite3_stmt_readonly(st))
+        rc = fail(d, "definition '%s': the condition and the quantity must each be one "
+                     "expression over the columns of sample_derived", def->name);
+    sqlite3_finalize(st);
+    sqlite3_free(sql);
+    return rc;
+}
+
+/* Reads the definitions (one, if named) and checks each. */
+static int load_definitions(detector *d, const char *only)
+{
+    static const char sql[] =
+        "SELECT name, condition, quantity, peak, caution, warning, critical, min_duration,"
+        " max_gap, phase, vehicle FROM main.event_definition"
+        " WHERE ?1 IS NULL OR name = ?1 ORDER BY name";
+    sqlite3_stmt *st;
+    if (sqlite3_prepare_v2(d->db, sql, -1, &st, NULL) != SQLITE_OK)
+        return fail(d, "cannot read event_definition: %s (sql/schema.sql makes version 2)",
+                    sqlite3_errmsg(d->db));
+    if (only) sqlite3_bind_text(st, 1, only, -1, SQLITE_STATIC);
+    int rc;
+    while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
+        definition *defs = sqlite3_realloc64(d->defs, sizeof *defs * (sqlite3_uint64)(d->n_defs + 1));
+        if (!defs) { rc = SQLITE_NOMEM; break; }
+        d->defs = defs;
+        definition *def = &d->defs[d->n_defs++];
+        memset(def, 0, sizeof *def);
+        def->name = column_copy(st, 0);
+        def->condition = column_copy(st, 1);
+        def->quantity = column_copy(st, 2);
+        def->phase = column_copy(st, 9);
+        def->vehicle = column_copy(st, 10);
+        if (!def->name) def->name = sqlite3_mprintf("");
+        if (!def->name) { rc = SQLITE_NOMEM; break; }
+        const char *peak = (const char *)sqlite3_column_text(st, 3);
+        def->rule.direction = peak && strcmp(peak, "min") == 0 ? RUN_PEAK_MIN
+                            : peak && strcmp(peak, "max") == 0 ? RUN_PEAK_MAX : 0;
+        for (int l = 0; l < RUN_MAX_LEVELS; l++) def->rule.threshold[l] = column_number(st, 4 + l);
+        def->rule.min_duration = column_number(st, 7);
+        def->rule.max_gap = column_number(st, 8);
+    }
+    if (rc != SQLITE_DONE && rc != SQLITE_NOMEM)
+        fail(d, "cannot read event_definition: %s", sqlite3_errmsg(d->db));
+    sqlite3_finalize(st);
+    if (rc == SQLITE_NOMEM) return rc;
+    if (rc != SQLITE_DONE) return SQLITE_ERROR;
+    if (only && d->n_defs == 0) return fail(d, "no definition '%s' in event_definition", only);
+    for (int i = 0; i < d->n_defs; i++) {
+        const definition *def = &d->defs[i];
+        if (blank(def->quantity)) return fail(d, "definition '%s': no quantity", def->name);
+        const char *why = run_rule_check(&def->rule);
+        if (why) return fail(d, "definition '%s': %s", def->name, why);
+        if ((rc = validate(d, def)) != SQLITE_OK) return rc;
+    }
+    return SQLITE_OK;
+}
+
+static int applies(const definition *def, const char *vehicle)
+{
+    return !def->vehicle || (vehicle && strcmp(def->vehicle, vehicle) == 0);
+}
+
+/* The one statement of a flight: t, lat, lon, then one column per applicable
+** definition (use[i] set), NULL where the definition does not hold. */
+static char *pass_sql(const detector *d, const unsigned char *use)
+{
+    sqlite3_str *s = sqlite3_str_new(d->db);
+    sqlite3_str_appendall(s, "SELECT t, lat, lon");
+    for (int i = 0; i < d->n_defs; i++) {
+        const definition *def = &d->defs[i];
+        if (!use[i]) continue;
+        int cond = !blank(def->condition);
+        if (!def->phase && !cond) {
+            sqlite3_str_appendf(s, ",\n(\n%s\n)", def->quantity);
+            continue;
+        }
+        sqlite3_str_appendall(s, ",\nCASE WHEN ");
+        if (def->phase) sqlite3_str_appendf(s, "phase = %Q%s", def->phase, cond ? " AND " : "");
+        if (cond) sqlite3_str_appendf(s, "(\n%s\n)", def->condition);
+        sqlite3_str_appendf(s, " THEN (\n%s\n) END", def->quantity);
+    }
+    sqlite3_str_appendall(s, "\nFROM main.sample_derived WHERE flight = ?1 ORDER BY t");
+    return sqlite3_str_finish(s);
+}
+
+static int add_found(detector *d, int def, const run_event *ev)
+{
+    if (d->n_found == d->cap_found) {
+        int cap = d->cap_found ? 2 * d->cap_found : 64;
+        found_event *f = sqlite3_realloc64(d->found, sizeof *f * (sqlite3_uint64)cap);
+        if (!f) return SQLITE_NOMEM;
+        d->found = f;
+        d->cap_found = cap;
+    }
+    d->found[d->n_found].def = def;
+    d->found[d->n_found].ev = *ev;
+    d->n_found++;
+    return SQLITE_OK;
+}
+
+/* One pass over a flight's samples with a finder per applicable definition. */
+static int scan_flight(detector *d, sqlite3_stmt *pass, sqlite3_int64 flight,
+                       const char *flight_name, const int *cols, int n_cols)
+{
+    run_finder *finders = sqlite3_malloc64(sizeof *finders * (sqlite3_uint64)(n_cols ? n_cols : 1));
+    if (!finders) return SQLITE_NOMEM;
+    for (int c = 0; c < n_cols; c++) run_finder_init(&finders[c], &d->defs[cols[c]].rule);
+    d->n_found = 0;
+    sqlite3_bind_int64(pass, 1, flight);
+    int rc;
+    run_event ev;
+    while ((rc = sqlite3_step(pass)) == SQLITE_ROW) {
+        double t = column_number(pass, 0), lat = column_number(pass, 1),
+               lon = column_number(pass, 2);
+        if (isnan(t)) continue;
+        for (int c = 0; c < n_cols; c++) {
+            int got = run_finder_step(&finders[c], t, column_number(pass, 3 + c), lat, lon, &ev);
+            if (got < 0) {
+                rc = fail(d, "flight '%s': sample times must increase (t = %.17g)", flight_name, t);
+                goto done;
+            }
+            if (got && (rc = add_found(d, cols[c], &ev)) != SQLITE_OK) goto done;
+        }
+    }
+    if (rc != SQLITE_DONE) {
+        rc = fail(d, "flight '%s': %s", flight_name, sqlite3_errmsg(d->db));
+        goto done;
+    }
+    rc = SQLITE_OK;
+    for (int c = 0; c < n_cols && rc == SQLITE_OK; c++)
+        if (run_finder_finish(&finders[c], &ev)) rc = add_found(d, cols[c], &ev);
+done:
+    sqlite3_reset(pass);
+    sqlite3_free(finders);
+    return rc;
+}
+
+static void bind_number(sqlite3_stmt *st, int i, double x)
+{
+    if (isnan(x)) sqlite3_bind_null(st, i);
+    else sqlite3_bind_double(st, i, x);
+}
+
+/* Replaces the flight's unreviewed events by those found; returns the number
+** written in *n. */
+static int write_flight(detector *d, sqlite3_stmt *del, sqlite3_stmt *ins, sqlite3_int64 flight,
+                        const char *only, sqlite3_int64 *n)
+{
+    sqlite3_bind_int64(del, 1, flight);
+    if (only) sqlite3_bind_text(del, 2, only, -1, SQLITE_STATIC);
+    else sqlite3_bind_null(del, 2);
+    int rc = sqlite3_step(del);
+    sqlite3_reset(del);
+    if (rc != SQLITE_DONE) return fail(d, "cannot write table event: %s", sqlite3_errmsg(d->db));
+    for (int i = 0; i < d->n_found; i++) {
+        const run_event *ev = &d->found[i].ev;
+        sqlite3_bind_int64(ins, 1, flight);
+        sqlite3_bind_text(ins, 2, d->defs[d->found[i].def].name, -1, SQLITE_STATIC);
+        sqlite3_bind_int(ins, 3, ev->level);
+        sqlite3_bind_double(ins, 4, ev->t_start);
+        sqlite3_bind_double(ins, 5, ev->t_end);
+        sqlite3_bind_int64(ins, 6, ev->samples);
+        sqlite3_bind_double(ins, 7, ev->peak);
+        sqlite3_bind_double(ins, 8, ev->t_peak);
+        bind_number(ins, 9, ev->lat);
+        bind_number(ins, 10, ev->lon);
+        rc = sqlite3_step(ins);
+        sqlite3_reset(ins);
+        if (rc != SQLITE_DONE)
+            return fail(d, "cannot write table event: %s", sqlite3_errmsg(d->db));
+        (*n)++;
+    }
+    return SQLITE_OK;
+}
+
+/* The flights to scan, ordered by vehicle so that one statement serves a run
+** of flights with the same definitions. */
+typedef struct {
+    sqlite3_int64 id;
+    char *name, *vehicle;
+} flight_row;
+
+static int load_flights(detector *d, sqlite3_value *which, flight_row **out, int *n_out)
+{
+    static const char by_id[] =
+        "SELECT id, name, vehicle FROM main.flight WHERE ?1 IS NULL OR id = ?1 ORDER BY vehicle, id";
+    static const char by_name[] =
+        "SELECT id, name, vehicle FROM main.flight WHERE name = ?1";
+    int is_name = which && sqlite3_value_type(which) == SQLITE_TEXT;
+    sqlite3_stmt *st;
+    if (sqlite3_prepare_v2(d->db, is_name ? by_name : by_id, -1, &st, NULL) != SQLITE_OK)
+        return fail(d, "cannot read table flight: %s", sqlite3_errmsg(d->db));
+    if (which) sqlite3_bind_value(st, 1, which);
+    flight_row *rows = NULL;
+    int n = 0, rc;
+    while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
+        flight_row *r = sqlite3_realloc64(rows, sizeof *r * (sqlite3_uint64)(n + 1));
+        if (!r) { rc = SQLITE_NOMEM; break; }
+        rows = r;
+        rows[n].id = sqlite3_column_int64(st, 0);
+        rows[n].name = column_copy(st, 1);
+        rows[n].vehicle = column_copy(st, 2);
+        n++;
+    }
+    if (rc != SQLITE_DONE && rc != SQLITE_NOMEM)
+        fail(d, "cannot read table flight: %s", sqlite3_errmsg(d->db));
+    sqlite3_finalize(st);
+    *out = rows;
+    *n_out = n;
+    if (rc == SQLITE_NOMEM) return rc;
+    if (rc != SQLITE_DONE) return SQLITE_ERROR;
+    if (which && n == 0) {
+        const char *text = (const char *)sqlite3_value_text(which);
+        return is_name ? fail(d, "no flight named '%s' in table flight", text)
+                       : fail(d, "no flight %s in table flight", text ? text : "");
+    }
+    return SQLITE_OK;
+}
+
+static int same_text(const char *a, const char *b)
+{
+    return a == b || (a && b && strcmp(a, b) == 0);
+}
+
+static int detect_all(detector *d, sqlite3_value *which, const char *only, sqlite3_int64 *n)
+{
+    static const char del_sql[] =
+        "DELETE FROM main.event WHERE flight = ?1 AND review = 'new'"
+        " AND (?2 IS NULL OR definition = ?2)";
+    static const char ins_sql[] =
+        "INSERT INTO main.event (flight, definition, level, t_start, t_end, samples, peak,"
+        " t_peak, lat, lon) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10)"
+        " ON CONFLICT (flight, definition, t_start) DO UPDATE SET level = excluded.level,"
+        " t_end = excluded.t_end, samples = excluded.samples, peak = excluded.peak,"
+        " t_peak = excluded.t_peak, lat = excluded.lat, lon = excluded.lon";
+    flight_row *flights = NULL;
+    int n_flights = 0;
+    int rc = load_definitions(d, only);
+    if (rc == SQLITE_OK) rc = load_flights(d, which, &flights, &n_flights);
+    sqlite3_stmt *del = NULL, *ins = NULL, *pass = NULL;
+    unsigned char *use = sqlite3_malloc64((sqlite3_uint64)d->n_defs + 1);
+    int *cols = sqlite3_malloc64(sizeof *cols * ((sqlite3_uint64)d->n_defs + 1));
+    if (rc == SQLITE_OK && (!use || !cols)) rc = SQLITE_NOMEM;
+    if (rc == SQLITE_OK && (sqlite3_prepare_v2(d->db, del_sql, -1, &del, NULL) != SQLITE_OK
+                            || sqlite3_prepare_v2(d->db, ins_sql, -1, &ins, NULL) != SQLITE_OK))
+        rc = fail(d, "cannot write table event: %s", sqlite3_errmsg(d->db));
+    int n_cols = 0;
+    const char *pass_vehicle = NULL;
+    for (int f = 0; rc == SQLITE_OK && f < n_flights; f++) {
+        const flight_row *fl = &flights[f];
+        if (!pass || !same_text(pass_vehicle, fl->vehicle)) {
+            sqlite3_finalize(pass);
+            pass = NULL;
+            n_cols = 0;
+            for (int i = 0; i < d->n_defs; i++)
+                if ((use[i] = (unsigned char)applies(&d->defs[i], fl->vehicle))) cols[n_cols++] = i;
+            char *sql = pass_sql(d, use);
+            if (!sql) { rc = SQLITE_NOMEM; break; }
+            if (sqlite3_prepare_v2(d->db, sql, -1, &pass, NULL) != SQLITE_OK)
+                rc = fail(d, "flight '%s': %s", fl->name ? fl->name : "", sqlite3_errmsg(d->db));
+            sqlite3_free(sql);
+            pass_vehicle = fl->vehicle;
+            if (rc != SQLITE_OK) break;
+        }
+        rc = n_cols ? scan_flight(d, pass, fl->id, fl->name ? fl->name : "", cols, n_cols) : SQLITE_OK;
+        if (!n_cols) d->n_found = 0;
+        if (rc == SQLITE_OK) rc = write_flight(d, del, ins, fl->id, only, n);
+    }
+    sqlite3_finalize(pass);
+    sqlite3_finalize(del);
+    sqlite3_finalize(ins);
+    sqlite3_free(use);
+    sqlite3_free(cols);
+    for (int f = 0; f < n_flights; f++) {
+        sqlite3_free(flights[f].name);
+        sqlite3_free(flights[f].vehicle);
+    }
+    sqlite3_free(flights);
+    return rc;
+}
+
+static int exec(sqlite3 *db, const char *sql)
+{
+    return sqlite3_exec(db, sql, NULL, NULL, NULL);
+}
+
+static void detect_func(sqlite3_context *ctx, int argc, sqlite3_value **argv)
+{
+    detector d;
+    memset(&d, 0, sizeof d);
+    d.ctx = ctx;
+    d.db = sqlite3_context_db_handle(ctx);
+    sqlite3_value *which = argc >= 1 && sqlite3_value_type(argv[0]) != SQLITE_NULL ? argv[0] : NULL;
+    const char *only = argc >= 2 ? (const char *)sqlite3_value_text(argv[1]) : NULL;
+    if (which && sqlite3_value_type(which) != SQLITE_TEXT
+        && sqlite3_value_type(which) != SQLITE_INTEGER) {
+        sqlite3_result_error(ctx, "hfdm_detect(): the flight is an id (integer) or a name (text)", -1);
+        return;
+    }
+    sqlite3_int64 n = 0;
+    int rc = exec(d.db, "SAVEPOINT hfdm_detect");
+    if (rc != SQLITE_OK) {
+        fail(&d, "%s", sqlite3_errmsg(d.db));
+    } else {
+        rc = detect_all(&d, which, only, &n);
+        if (rc != SQLITE_OK) exec(d.db, "ROLLBACK TO hfdm_detect");
+        int rc2 = exec(d.db, "RELEASE hfdm_detect");
+        if (rc == SQLITE_OK && rc2 != SQLITE_OK) rc = fail(&d, "%s", sqlite3_errmsg(d.db));
+    }
+    if (rc == SQLITE_NOMEM && !d.error) sqlite3_result_error_nomem(ctx);
+    else if (rc != SQLITE_OK) {
+        char *msg = sqlite3_mprintf("hfdm_detect(): %s", d.error ? d.error : "failed");
+        if (msg) sqlite3_result_error(ctx, msg, -1);
+        else sqlite3_result_error_nomem(ctx);
+        sqlite3_free(msg);
+    } else {
+        sqlite3_result_int64(ctx, n);
+    }
+    detector_free(&d);
+}
+
+/* -------------------------------------------------------------- run_start */
+
+/* The window state: the run the last row belongs to. */
+typedef struct {
+    int seen;           /* a row with a time was stepped */
+    int in_run;         /* a run is open (it may still be joined) */
+    int current;        /* the last row stepped holds */
+    int pending;        /* rows stepped since the last xValue */
+    int valued;         /* xValue was called at all */
+    long steps;         /* rows stepped */
+    double t_prev;      /* time of the last row stepped */
+    double t_hold;      /* time of the last holding row */
+    double start;       /* start of the open run */
+} run_window;
+
+static int truthy(sqlite3_value *v)
+{
+    int type = sqlite3_value_type(v);
+    if (type == SQLITE_NULL) return 0;
+    if (type == SQLITE_TEXT) type = sqlite3_value_numeric_type(v);
+    if (type != SQLITE_INTEGER && type != SQLITE_FLOAT) return 0;
+    return sqlite3_value_double(v) != 0;
+}
+
+static void run_step(sqlite3_context *ctx, int argc, sqlite3_value **argv)
+{
+    run_window *w = sqlite3_aggregate_context(ctx, sizeof *w);
+    if (!w) { sqlite3_result_error_nomem(ctx); return; }
+    w->pending++;
+    w->steps++;
+    double t, gap = 0;
+    int has_gap = argc == 3;
+    if (has_gap && sqlite3_value_type(argv[2]) != SQLITE_NULL
+        && (!hfdm_arg_double(argv[2], &gap) || gap < 0)) {
+        sqlite3_result_error(ctx, "run_start(): max_gap must be a number of seconds >= 0", -1);
+        return;
+    }
+    int known = hfdm_arg_double(argv[1], &t)
+             && !(has_gap && sqlite3_value_type(argv[2]) == SQLITE_NULL);
+    if (!known) {                       /* NULL time or gap: the row holds nothing */
+        w->current = 0;
+        if (!has_gap) w->in_run = 0;
+        return;
+    }
+    if (w->seen && t < w->t_prev) {
+        sqlite3_result_error(ctx, "run_start(): t must not decrease: order the window by t "
+                                  "(OVER (PARTITION BY flight ORDER BY t))", -1);
+        return;
+    }
+    w->seen = 1;
+    w->t_prev = t;
+    w->current = truthy(argv[0]);
+    if (!w->current) {
+        if (!has_gap) w->in_run = 0;    /* without max_gap any false row ends a run */
+        return;
+    }
+    if (!w->in_run || (has_gap && t - w->t_hold > gap)) w->start = t;
+    w->in_run = 1;
+    w->t_hold = t;
+}
+
+static void run_inverse(sqlite3_context *ctx, int argc, sqlite3_value **argv)
+{
+    (void)argc;
+    (void)argv;
+    sqlite3_result_error(ctx, "run_start(): the window frame must start at UNBOUNDED PRECEDING "
+                              "and end at the current row (the default frame)", -1);
+}
+
+static void run_value(sqlite3_context *ctx)
+{
+    run_window *w = sqlite3_aggregate_context(ctx, 0);
+    if (!w) return;
+    if (w->pending != 1) {
+        /* Not exactly one new row per value: the frame does not end at the
+        ** current row (n FOLLOWING, no ORDER BY, or peers of equal t). */
+        sqlite3_result_error(ctx, "run_start(): the window frame must end at the current row "
+                                  "and t be unique within the partition", -1);
+        return;
+    }
+    w->pending = 0;
+    w->valued = 1;
+    if (w->current) sqlite3_result_double(ctx, w->start);
+}
+
+/* The end of a partition. Never valued but several rows: a plain aggregate
+** or a frame of the whole partition, where the run of "the row" means nothing. */
+static void run_final(sqlite3_context *ctx)
+{
+    run_window *w = sqlite3_aggregate_context(ctx, 0);
+    if (!w) return;
+    if (!w->valued && w->steps > 1) {
+        sqlite3_result_error(ctx, "run_start(): a window function: use run_start(condition, t) "
+                                  "OVER (PARTITION BY flight ORDER BY t)", -1);
+        return;
+    }
+    if (w->current) sqlite3_result_double(ctx, w->start);
+}
+
+int hfdm_register_events(sqlite3 *db)
+{
+    static const int detect_flags = SQLITE_UTF8 | SQLITE_DIRECTONLY;
+    int rc = SQLITE_OK;
+    for (int n = 0; rc == SQLITE_OK && n <= 2; n++)
+        rc = sqlite3_create_function_v2(db, "hfdm_detect", n, detect_flags, NULL, detect_func,
+                                        NULL, NULL, NULL);
+    for (int n = 2; rc == SQLITE_OK && n <= 3; n++)
+        rc = sqlite3_create_window_function(db, "run_start", n, HFDM_PURE, NULL, run_step,
+                                            run_final, run_value, run_inverse, NULL);
+    return rc;
+}
