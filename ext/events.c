@@ -402,8 +402,26 @@ static int exec(sqlite3 *db, const char *sql)
     return sqlite3_exec(db, sql, NULL, NULL, NULL);
 }
 
+/* Per connection: set while a call runs, so that a definition calling
+** hfdm_detect() itself is refused instead of recursing. */
+typedef struct {
+    int busy;
+    int refs;           /* registrations sharing it (the three arities) */
+} detect_state;
+
+static void detect_state_release(void *p)
+{
+    detect_state *state = p;
+    if (--state->refs == 0) sqlite3_free(state);
+}
+
 static void detect_func(sqlite3_context *ctx, int argc, sqlite3_value **argv)
 {
+    detect_state *state = sqlite3_user_data(ctx);
+    if (state->busy) {
+        sqlite3_result_error(ctx, "hfdm_detect(): called from a definition's expression", -1);
+        return;
+    }
     detector d;
     memset(&d, 0, sizeof d);
     d.ctx = ctx;
@@ -420,7 +438,9 @@ static void detect_func(sqlite3_context *ctx, int argc, sqlite3_value **argv)
     if (rc != SQLITE_OK) {
         fail(&d, "%s", sqlite3_errmsg(d.db));
     } else {
+        state->busy = 1;
         rc = detect_all(&d, which, only, &n);
+        state->busy = 0;
         if (rc != SQLITE_OK) exec(d.db, "ROLLBACK TO hfdm_detect");
         int rc2 = exec(d.db, "RELEASE hfdm_detect");
         if (rc == SQLITE_OK && rc2 != SQLITE_OK) rc = fail(&d, "%s", sqlite3_errmsg(d.db));
@@ -540,9 +560,16 @@ int hfdm_register_events(sqlite3 *db)
 {
     static const int detect_flags = SQLITE_UTF8 | SQLITE_DIRECTONLY;
     int rc = SQLITE_OK;
-    for (int n = 0; rc == SQLITE_OK && n <= 2; n++)
-        rc = sqlite3_create_function_v2(db, "hfdm_detect", n, detect_flags, NULL, detect_func,
-                                        NULL, NULL, NULL);
+    detect_state *state = sqlite3_malloc(sizeof *state);
+    if (!state) return SQLITE_NOMEM;
+    state->busy = 0;
+    state->refs = 1;            /* ours until the loop ends */
+    for (int n = 0; rc == SQLITE_OK && n <= 2; n++) {
+        state->refs++;          /* released by SQLite, also when registration fails */
+        rc = sqlite3_create_function_v2(db, "hfdm_detect", n, detect_flags, state, detect_func,
+                                        NULL, NULL, detect_state_release);
+    }
+    detect_state_release(state);
     for (int n = 2; rc == SQLITE_OK && n <= 3; n++)
         rc = sqlite3_create_window_function(db, "run_start", n, HFDM_PURE, NULL, run_step,
                                             run_final, run_value, run_inverse, NULL);

@@ -1,0 +1,141 @@
+-- events.sql: hfdm_detect() and run_start() on hand-built samples at 8 Hz
+-- whose runs, gaps, peaks and levels are counted by hand below (times i / 8
+-- are exact in binary, so equalities are exact).
+.read sql/schema.sql
+.read sql/vehicles.sql
+INSERT INTO flight (id, name, vehicle, takeoff_mass) VALUES (1, 'hand', 'Bo105', 2200);
+
+-- Descent d = -vz (m/s) of flight 1, 0 .. 20 s at 8 Hz:
+--   2 .. 4       6, but 9 at t = 3        one run, peak 9 at 3
+--   6 .. 6.5     12                        0.5 s: shorter than 1 s
+--   8 .. 9       5 (exactly caution)       joined across the one false sample
+--   9.25 .. 10   5.5                       at 9.125 (gap 0.25 s = max_gap)
+--   12 .. 13     7                         two false samples (gap 0.375 s):
+--   13.375..14.5 7                         two runs
+-- Roll: -0.15 rad from 15 to 17 s, -0.25 at 16.
+WITH RECURSIVE n(i) AS (SELECT 0 UNION ALL SELECT i + 1 FROM n WHERE i < 160),
+s(t) AS (SELECT i / 8.0 FROM n)
+INSERT INTO sample (flight, t, lat, lon, pressure_altitude, height_agl, ground_speed, tas,
+                    vertical_speed, roll, weight_on_skids)
+SELECT 1, t, 47 + t / 1000, 11, 500, 50, 2, 2,
+       -CASE WHEN t = 3 THEN 9 WHEN t BETWEEN 2 AND 4 THEN 6 WHEN t BETWEEN 6 AND 6.5 THEN 12
+             WHEN t BETWEEN 8 AND 9 THEN 5 WHEN t BETWEEN 9.25 AND 10 THEN 5.5
+             WHEN t BETWEEN 12 AND 13 OR t BETWEEN 13.375 AND 14.5 THEN 7 ELSE 0 END,
+       CASE WHEN t = 16 THEN -0.25 WHEN t BETWEEN 15 AND 17 THEN -0.15 ELSE 0 END, 0
+FROM s;
+
+INSERT INTO event_definition (name, condition, quantity, peak, caution, warning, critical,
+                              min_duration, max_gap, vehicle) VALUES
+    ('sink', NULL, '-vz', 'max', 5, 8, 10, 1, 0.25, NULL),
+    ('sink late', 't >= 11', '-vz', 'max', 5, 8, NULL, 1, 0.25, NULL),
+    ('roll left', NULL, 'roll', 'min', -0.1, -0.2, NULL, 0.5, 0.25, NULL),
+    ('R22 only', NULL, '-vz', 'max', 0, NULL, NULL, 0, 1, 'R22'),
+    ('lazy', '0', 'rollover_ttc(0, 0, 0, ''no such vehicle'')', 'max', 0, NULL, NULL, 0, 1, NULL);
+
+CREATE TEMP VIEW ev AS
+SELECT definition, group_concat(t_start || '-' || t_end || ':' || level || ':' || peak || '@' || t_peak
+                                || ':' || samples, ' ') AS runs
+FROM (SELECT * FROM event ORDER BY definition, t_start) GROUP BY definition;
+
+SELECT 'hfdm_detect returns the number of events', hfdm_detect() = 4 + 2 + 1;
+SELECT 'sink: start, end, level, peak and its time, samples',
+       runs = '2.0-4.0:2:9.0@3.0:17 8.0-10.0:1:5.5@9.25:16 12.0-13.0:1:7.0@12.0:9 13.375-14.5:1:7.0@13.375:10'
+FROM ev WHERE definition = 'sink';
+SELECT 'a condition selects the samples', runs = '12.0-13.0:1:7.0@12.0:9 13.375-14.5:1:7.0@13.375:10'
+FROM ev WHERE definition = 'sink late';
+SELECT 'peak min: lowest value, level warning', runs = '15.0-17.0:2:-0.25@16.0:17'
+FROM ev WHERE definition = 'roll left';
+SELECT 'position at the peak', lat = 47.003 AND lon = 11 FROM event WHERE definition = 'sink' AND t_start = 2;
+SELECT 'duration and level name', duration = 2 AND level_name = 'warning' FROM event WHERE definition = 'sink' AND t_start = 2;
+SELECT 'a definition of another vehicle does not apply', count(*) = 0 FROM event WHERE definition = 'R22 only';
+SELECT 'a quantity is evaluated only where its condition holds', count(*) = 0 FROM event WHERE definition = 'lazy';
+
+-- Re-running replaces, with the same rows.
+CREATE TEMP TABLE before AS SELECT flight, definition, level, t_start, t_end, samples, peak, t_peak, lat, lon FROM event;
+SELECT 're-run: same number', hfdm_detect() = 7 AND hfdm_detect(1) = 7 AND hfdm_detect('hand') = 7;
+SELECT 're-run: no duplicates, the same rows',
+       (SELECT count(*) FROM event) = 7
+       AND NOT EXISTS (SELECT flight, definition, level, t_start, t_end, samples, peak, t_peak, lat, lon FROM event
+                       EXCEPT SELECT * FROM before);
+
+-- One definition alone leaves the others' events alone.
+DELETE FROM event WHERE definition = 'sink';
+SELECT 'one definition', hfdm_detect(1, 'roll left') = 1 AND (SELECT count(*) FROM event) = 3;
+SELECT 'one definition, every flight', hfdm_detect(NULL, 'sink') = 4 AND (SELECT count(*) FROM event) = 7;
+
+-- A reviewed event is kept; a changed threshold needs no re-import.
+UPDATE event SET review = 'false alarm', note = 'gusty' WHERE definition = 'sink' AND t_start = 8;
+UPDATE event_definition SET caution = 6, warning = 7 WHERE name = 'sink';
+SELECT 'new thresholds: 8-10 no longer reaches caution 6, 12-13 now warning', hfdm_detect(1, 'sink') = 3;
+SELECT 'new thresholds: runs and levels',
+       runs = '2.0-4.0:2:9.0@3.0:17 8.0-10.0:1:5.5@9.25:16 12.0-13.0:2:7.0@12.0:9 13.375-14.5:2:7.0@13.375:10'
+FROM ev WHERE definition = 'sink';
+SELECT 'the reviewed event is kept with its note', review = 'false alarm' AND note = 'gusty'
+FROM event WHERE definition = 'sink' AND t_start = 8;
+UPDATE event SET review = 'validated' WHERE definition = 'sink' AND t_start = 12;
+UPDATE event_definition SET warning = 8 WHERE name = 'sink';
+SELECT 'a reviewed event found again is updated in place', hfdm_detect(1, 'sink') = 3
+       AND (SELECT level = 1 AND review = 'validated' FROM event WHERE definition = 'sink' AND t_start = 12);
+
+-- All or nothing, inside the caller's transaction.
+DELETE FROM event;
+BEGIN;
+SELECT 'inside a transaction', hfdm_detect() = 6;
+ROLLBACK;
+SELECT 'rolled back with it', count(*) = 0 FROM event;
+SELECT 'detect per row of a query', sum(hfdm_detect(id)) = 6 FROM flight;
+
+-- run_start against a hand count: without max_gap, runs of consecutive rows
+-- (6 runs, 4 of at least 1 s: 2-4, 8-9, 12-13, 13.375-14.5); with max_gap
+-- 0.25 the runs of hfdm_detect (5 runs, 4 of at least 1 s).
+CREATE TEMP VIEW runs AS
+SELECT t, run_start(-vertical_speed >= 5, t) OVER w AS rs, run_start(-vertical_speed >= 5, t, 0.25) OVER w AS rg
+FROM sample WHERE flight = 1 WINDOW w AS (PARTITION BY flight ORDER BY t);
+SELECT 'run_start: consecutive rows', count(DISTINCT rs) = 6 FROM runs;
+SELECT 'run_start: runs of at least 1 s',
+       (SELECT group_concat(rs, ' ') FROM (SELECT rs FROM runs WHERE rs IS NOT NULL GROUP BY rs HAVING max(t) - min(t) >= 1 ORDER BY rs))
+       = '2.0 8.0 12.0 13.375';
+SELECT 'run_start with max_gap: the runs of hfdm_detect',
+       (SELECT group_concat(rg || '-' || te, ' ') FROM (SELECT rg, max(t) AS te FROM runs WHERE rg IS NOT NULL
+                                                      GROUP BY rg HAVING max(t) - min(t) >= 1 ORDER BY rg))
+       = '2.0-4.0 8.0-10.0 12.0-13.0 13.375-14.5';
+SELECT 'run_start: NULL where the condition is false', rs IS NULL AND rg IS NULL FROM runs WHERE t = 9.125;
+SELECT 'run_start: the row''s run', rs = 9.25 AND rg = 8 FROM runs WHERE t = 9.5;
+SELECT 'run_start: partitions start afresh',
+       group_concat(r, ' ') = '0.0 0.0 2.0 4.0'
+FROM (SELECT run_start(c, t) OVER (PARTITION BY f ORDER BY t) AS r
+      FROM (SELECT column1 AS f, column2 AS t, column3 AS c
+            FROM (VALUES (1, 0, 1), (1, 1, 1), (2, 2, 1), (2, 3, 0), (2, 4, 1))));
+SELECT 'run_start: NULL t gives NULL', run_start(1, NULL) OVER () IS NULL;
+CREATE VIEW main.sink_runs AS
+SELECT t, run_start(-vertical_speed >= 5, t, 0.25) OVER (PARTITION BY flight ORDER BY t) AS rg FROM sample;
+PRAGMA trusted_schema = OFF;
+SELECT 'run_start is innocuous: in a view of main under trusted_schema off', count(rg) = 17 + 5 + 9 + 7 + 9 + 10 FROM sink_runs;
+PRAGMA trusted_schema = ON;
+DROP VIEW main.sink_runs;
+
+-- The standard set: the dynamic rollover definition on a small boundary,
+-- ttc = 5 - 0.05 cyc (s, cyc in %), linear, so exact in the trilinear grid.
+INSERT INTO rollover_boundary (sweep, vehicle, coll, cyc, ped, ttc, cause, status)
+SELECT 'bo', 'Bo105', coll, cyc, ped, 5 - 0.05 * cyc, 'roll_angle', 'ok'
+FROM (SELECT 0 AS coll UNION ALL SELECT 100), (SELECT -100 AS cyc UNION ALL SELECT 100),
+     (SELECT -100 AS ped UNION ALL SELECT 100);
+INSERT INTO flight (id, name, vehicle) VALUES (2, 'taxi turn', 'Bo105');
+WITH RECURSIVE n(i) AS (SELECT 0 UNION ALL SELECT i + 1 FROM n WHERE i < 32),
+s(t) AS (SELECT i / 8.0 FROM n)
+INSERT INTO sample (flight, t, lat, lon, height_agl, ground_speed, vertical_speed, weight_on_skids,
+                    cyclic_lat, pedal, collective)
+SELECT 2, t, 47, 11, 0, 2, 0, 1,
+       CASE WHEN t BETWEEN 1 AND 2 THEN 0.5 WHEN t > 2 AND t <= 2.5 THEN 0.7 ELSE -0.2 END, 0.1, 0.3
+FROM s;
+.read sql/events.sql
+SELECT 'the standard set runs', hfdm_detect() > 0;
+SELECT 'rollover_risk: from 1 s (2.5 s to rollover) to 2.5 s (1.5 s), warning',
+       t_start = 1 AND t_end = 2.5 AND level = 2 AND abs(peak - 1.5) < 1e-9 AND t_peak = 2.125
+FROM event WHERE definition = 'rollover_risk' AND flight = 2;
+SELECT 'rollover_risk: one event', count(*) = 1 FROM event WHERE definition = 'rollover_risk';
+DELETE FROM rollover_boundary;
+SELECT 'rollover_risk: no boundary, no event', hfdm_detect(2, 'rollover_risk') = 0;
+SELECT 'standard set: the sinks of flight 1 at 50 m lasting 2 s (max_gap 0.5 s joins 12-13 and 13.375-14.5)',
+       group_concat(t_start || '-' || t_end || ':' || level, ' ') = '2.0-4.0:2 12.0-14.5:1'
+FROM event WHERE definition = 'high_descent_low_height';

@@ -1,0 +1,81 @@
+-- upgrade.sql: a version-1 database (tests/data/schema_v1.sql, the schema as
+-- it was) with samples, definitions and detected, reviewed events, upgraded
+-- by sql/schema.sql to version 2, then again.
+.read tests/data/schema_v1.sql
+INSERT INTO vehicle (vehicle, rotor_radius, blades, empty_mass, max_gross_mass)
+VALUES ('Bo105', 4.91, 4, 1276, 2500);
+INSERT INTO flight (id, name, vehicle, takeoff_mass) VALUES (5, 'vrs', 'Bo105', 2200);
+WITH RECURSIVE n(t) AS (SELECT 0 UNION ALL SELECT t + 1 FROM n WHERE t < 29)
+INSERT INTO sample (flight, t, pressure_altitude, height_agl, ground_speed, tas, vertical_speed,
+                    weight_on_skids, lat, lon, torque, roll)
+SELECT 5, t, 500, 300, 2, 2,
+       CASE WHEN t BETWEEN 2 AND 5 THEN -7 - (t = 4) WHEN t = 9 THEN -8 WHEN t IN (12, 13, 18, 19) THEN -8 ELSE 0 END,
+       0, 47 + t / 1000.0, 11, 0.5, 0.01 * t
+FROM n WHERE t NOT IN (14, 15, 16, 17);
+INSERT INTO event_definition (name, description, quantity, comparison, threshold, min_duration, level, phase)
+VALUES ('vrs', 'inside VRS', 'in_vrs', '>=', 1, 1, 3, NULL),
+       ('vrs_risk', 'within 0.2 vh', 'vrs_margin_norm', '<', 0.2, 1, 2, NULL),
+       ('vrs_rule', 'the rule', 'low_speed_descent_rate', '>', 1.524, 1, 2, NULL),
+       ('descent', 'descent', 'descent_rate', '>', 5, 0, 1, NULL),
+       ('roll', 'roll in hover', 'abs_roll', '>', 0.15, 0, 1, 'hover');
+INSERT INTO event (flight, definition, level, t_start, t_end, samples, peak, t_peak, lat, lon)
+SELECT flight, definition, level, t_start, t_end, samples, peak, t_peak, lat, lon FROM event_detected;
+UPDATE event SET review = 'validated', note = 'debriefed' WHERE definition = 'vrs' AND t_start = 2;
+SELECT 'a version-1 database', (SELECT user_version FROM pragma_user_version) = 1
+       AND (SELECT count(*) FROM event) > 0;
+
+CREATE TEMP TABLE v1_sample AS SELECT * FROM sample;
+CREATE TEMP TABLE v1_flight AS SELECT * FROM flight;
+CREATE TEMP TABLE v1_event AS SELECT id, flight, definition, level, t_start, t_end, samples, peak, t_peak, lat, lon, review, note FROM event;
+
+.read sql/schema.sql
+SELECT 'upgraded to version 2', user_version = 2 FROM pragma_user_version;
+SELECT 'samples untouched', (SELECT count(*) FROM sample) = (SELECT count(*) FROM v1_sample)
+       AND NOT EXISTS (SELECT * FROM sample EXCEPT SELECT * FROM v1_sample);
+SELECT 'flights untouched', NOT EXISTS (SELECT * FROM flight EXCEPT SELECT * FROM v1_flight)
+       AND (SELECT count(*) FROM flight) = 1;
+SELECT 'events kept with their ids, reviews and notes',
+       (SELECT count(*) FROM event) = (SELECT count(*) FROM v1_event)
+       AND NOT EXISTS (SELECT id, flight, definition, level, t_start, t_end, samples, peak, t_peak, lat, lon, review, note
+                       FROM event EXCEPT SELECT * FROM v1_event);
+SELECT 'events gain duration and level name', duration = 3 AND level_name = 'critical'
+FROM event WHERE definition = 'vrs' AND t_start = 2;
+SELECT 'version 1 views and quantities gone',
+       (SELECT count(*) FROM sqlite_schema WHERE name IN ('event_detected', 'event_sample', 'event_quantity')) = 0;
+SELECT 'definition mapped: in_vrs >= 1 at level 3',
+       quantity = 'in_vrs' AND condition IS NULL AND peak = 'max' AND caution = 1 AND warning = 1
+       AND critical = 1 AND min_duration = 1 AND description = 'inside VRS' AND source = 'schema version 1'
+FROM event_definition WHERE name = 'vrs';
+SELECT 'definition mapped: < becomes peak min, level 2',
+       quantity = 'vrs_margin_norm' AND peak = 'min' AND caution = 0.2 AND warning = 0.2 AND critical IS NULL
+FROM event_definition WHERE name = 'vrs_risk';
+SELECT 'definition mapped: named quantities become expressions, level 1, phase kept',
+       (SELECT quantity = '-vz' AND warning IS NULL FROM event_definition WHERE name = 'descent')
+       AND (SELECT quantity = 'abs(roll)' AND phase = 'hover' FROM event_definition WHERE name = 'roll');
+
+-- Detection on the upgraded definitions finds what version 1 found (for these
+-- samples no value equals a threshold and no false sample lies within max_gap
+-- of a run, where the versions differ).
+DELETE FROM event WHERE review = 'new';
+SELECT 'hfdm_detect on upgraded definitions (the reviewed one updated in place)', hfdm_detect() = (SELECT count(*) FROM v1_event);
+SELECT 'the same events as version 1',
+       NOT EXISTS (SELECT flight, definition, level, t_start, t_end, samples, peak, t_peak FROM event
+                   EXCEPT SELECT flight, definition, level, t_start, t_end, samples, peak, t_peak FROM v1_event)
+       AND (SELECT count(*) FROM event) = (SELECT count(*) FROM v1_event);
+SELECT 'the low speed descent rate expression: slow, powered descent',
+       (SELECT count(*) FROM event WHERE definition = 'vrs_rule') = 3;
+
+-- Again: harmless.
+CREATE TEMP TABLE v2_definition AS SELECT * FROM event_definition;
+CREATE TEMP TABLE v2_event AS SELECT * FROM event;
+.read sql/schema.sql
+SELECT 'schema.sql again: definitions and events unchanged',
+       user_version = 2
+       AND NOT EXISTS (SELECT * FROM event_definition EXCEPT SELECT * FROM v2_definition)
+       AND NOT EXISTS (SELECT * FROM event EXCEPT SELECT * FROM v2_event)
+       AND (SELECT count(*) FROM event) = (SELECT count(*) FROM v2_event)
+       AND (SELECT count(*) FROM event_definition) = 5
+FROM pragma_user_version;
+PRAGMA foreign_keys = ON;
+.read sql/schema.sql
+SELECT 'schema.sql with foreign keys on: events kept', count(*) = (SELECT count(*) FROM v2_event) FROM event;
