@@ -12,6 +12,7 @@
 #include "sim.h"
 #include "trim.h"
 #include "vehicle.h"
+#include "vrs.h"
 
 #include <math.h>
 #include <sqlite3.h>
@@ -30,6 +31,8 @@ static const char *const usage =
 "\n"
 "Vehicle and start:\n"
 "  --vehicle FILE       vehicle file (default lut/vehicles/bo105.txt)\n"
+"  --set KEY=VALUE      override one key of the vehicle file (repeatable), e.g.\n"
+"                       --set gear.tw.across.mu_c=0.05\n"
 "  --trim hover|ground  initial trim (default hover): hover out of ground effect,\n"
 "                       or on the gear with the rotor turning\n"
 "  --height M           hover: CG height above the ground [m] (default 300)\n"
@@ -74,12 +77,16 @@ static const char *const usage =
 "gw_kg gross weight; wow weight on skids (0/1); skid_load_pct gear load over\n"
 "weight; nu_fpm main rotor induced velocity; vh_fpm hover induced velocity at the\n"
 "current thrust and density (the VRS functions' scale); vrs_x, vrs_z the edgewise\n"
-"and axial speeds over vh given to the VRS model.\n"
+"and axial speeds over vh given to the VRS model; vrs_margin_fpm the signed\n"
+"distance to Johnson's VRS region times vh (negative inside), in_vrs 1 inside;\n"
+"x_m, y_m position north and east of the start.\n"
 "\n"
 "Exit status: 0, 1 for bad input (with a message), 2 for a trim or solver failure.\n";
 
 typedef struct {
     const char *vehicle, *schedule, *out, *db, *table, *flight;
+    const char *set[32];
+    int nset;
     int ground, pilot;
     unsigned freeze;
     double height, coll, taxi, heading, elevation, isa_dev, wind[3], duration, rate, ref[2];
@@ -118,6 +125,10 @@ static int parse_args(int argc, char **argv, options *o)
         i++;
         if (strcmp(a, "--vehicle") == 0) o->vehicle = v;
         else if (strcmp(a, "--schedule") == 0) o->schedule = v;
+        else if (strcmp(a, "--set") == 0) {
+            if (o->nset == 32) { fprintf(stderr, "hfdm-sim: at most 32 --set\n"); return -1; }
+            o->set[o->nset++] = v;
+        }
         else if (strcmp(a, "--out") == 0) o->out = v;
         else if (strcmp(a, "--db") == 0) o->db = v;
         else if (strcmp(a, "--table") == 0) o->table = v;
@@ -174,12 +185,12 @@ static int parse_args(int argc, char **argv, options *o)
     return 0;
 }
 
-#define NCOLS 29
+#define NCOLS 31
 static const char *const columns[NCOLS] = {
     "t_s", "lat_deg", "lon_deg", "alt_press_ft", "hagl_ft", "tas_kt", "gs_kt", "vs_fpm",
     "pitch_deg", "roll_deg", "heading_deg", "p_dps", "q_dps", "r_dps", "nz_g",
     "coll_pct", "lon_pct", "lat_pct", "ped_pct", "nr_pct", "gw_kg", "wow", "skid_load_pct",
-    "nu_fpm", "vh_fpm", "vrs_x", "vrs_z", "x_m", "y_m" };
+    "nu_fpm", "vh_fpm", "vrs_x", "vrs_z", "vrs_margin_fpm", "in_vrs", "x_m", "y_m" };
 
 /* One output row of recorder parameters. */
 static void record(const heli *h, const options *o, double t, const double *y, double gear_rest, double row[NCOLS])
@@ -220,6 +231,9 @@ static void record(const heli *h, const options *o, double t, const double *y, d
     *r++ = out.inflow_main.vh / FT * 60;
     *r++ = out.inflow_main.x;
     *r++ = out.inflow_main.z;
+    /* Johnson's VRS region (vrs.h): signed distance scaled by vh, and inside. */
+    *r++ = vrs_margin(out.inflow_main.x, out.inflow_main.z) * out.inflow_main.vh / FT * 60;
+    *r++ = vrs_inside(out.inflow_main.x, out.inflow_main.z);
     *r++ = y[RB_X];
     *r++ = y[RB_Y];
 }
@@ -298,6 +312,8 @@ int main(int argc, char **argv)
     static struct vehicle v;
     char err[1024];
     if (vehicle_load(&v, o.vehicle, err, sizeof err)) { fprintf(stderr, "hfdm-sim: %s\n", err); return 1; }
+    for (int i = 0; i < o.nset; i++)
+        if (vehicle_set(&v, o.set[i], err, sizeof err)) { fprintf(stderr, "hfdm-sim: --set %s: %s\n", o.set[i], err); return 1; }
     heli h;
     if (heli_init(&h, &v, err, sizeof err)) { fprintf(stderr, "hfdm-sim: %s\n", err); return 1; }
     h.env.ground_elevation = o.elevation;
