@@ -178,27 +178,54 @@ static int applies(const definition *def, const char *vehicle)
     return !def->vehicle || (vehicle && strcmp(def->vehicle, vehicle) == 0);
 }
 
-/* The one statement of a flight: t, lat, lon, then one column per applicable
-** definition (use[i] set), NULL where the definition does not hold. */
-static char *pass_sql(const detector *d, const unsigned char *use)
+/* The column of one definition: NULL where it does not hold for its phase
+** and condition, else its quantity. */
+static char *definition_column(sqlite3 *db, const definition *def)
+{
+    int cond = !blank(def->condition);
+    if (!def->phase && !cond) return sqlite3_mprintf("(\n%s\n)", def->quantity);
+    sqlite3_str *s = sqlite3_str_new(db);
+    sqlite3_str_appendall(s, "CASE WHEN ");
+    if (def->phase) sqlite3_str_appendf(s, "phase = %Q%s", def->phase, cond ? " AND " : "");
+    if (cond) sqlite3_str_appendf(s, "(\n%s\n)", def->condition);
+    sqlite3_str_appendf(s, " THEN (\n%s\n) END", def->quantity);
+    return sqlite3_str_finish(s);
+}
+
+/* The one statement of a flight: t, lat, lon, then one column per distinct
+** definition column (two definitions with the same phase, condition and
+** quantity share one, computed once); value_of[c] is the value index of the
+** c-th applicable definition cols[c]. */
+static char *pass_sql(const detector *d, const int *cols, int n_cols, int *value_of,
+                      int *n_values)
 {
     sqlite3_str *s = sqlite3_str_new(d->db);
+    char **text = sqlite3_malloc64(sizeof *text * (sqlite3_uint64)(n_cols ? n_cols : 1));
+    int n = 0, ok = text != NULL;
     sqlite3_str_appendall(s, "SELECT t, lat, lon");
-    for (int i = 0; i < d->n_defs; i++) {
-        const definition *def = &d->defs[i];
-        if (!use[i]) continue;
-        int cond = !blank(def->condition);
-        if (!def->phase && !cond) {
-            sqlite3_str_appendf(s, ",\n(\n%s\n)", def->quantity);
-            continue;
+    for (int c = 0; ok && c < n_cols; c++) {
+        char *col = definition_column(d->db, &d->defs[cols[c]]);
+        if (!col) { ok = 0; break; }
+        int k = 0;
+        while (k < n && strcmp(text[k], col) != 0) k++;
+        if (k == n) {
+            text[n++] = col;
+            sqlite3_str_appendf(s, ",\n%s", col);
+        } else {
+            sqlite3_free(col);
         }
-        sqlite3_str_appendall(s, ",\nCASE WHEN ");
-        if (def->phase) sqlite3_str_appendf(s, "phase = %Q%s", def->phase, cond ? " AND " : "");
-        if (cond) sqlite3_str_appendf(s, "(\n%s\n)", def->condition);
-        sqlite3_str_appendf(s, " THEN (\n%s\n) END", def->quantity);
+        value_of[c] = k;
     }
     sqlite3_str_appendall(s, "\nFROM main.sample_derived WHERE flight = ?1 ORDER BY t");
-    return sqlite3_str_finish(s);
+    for (int k = 0; k < n; k++) sqlite3_free(text[k]);
+    sqlite3_free(text);
+    *n_values = n;
+    char *sql = sqlite3_str_finish(s);
+    if (!ok) {
+        sqlite3_free(sql);
+        return NULL;
+    }
+    return sql;
 }
 
 static int add_found(detector *d, int def, const run_event *ev)
@@ -218,10 +245,16 @@ static int add_found(detector *d, int def, const run_event *ev)
 
 /* One pass over a flight's samples with a finder per applicable definition. */
 static int scan_flight(detector *d, sqlite3_stmt *pass, sqlite3_int64 flight,
-                       const char *flight_name, const int *cols, int n_cols)
+                       const char *flight_name, const int *cols, const int *value_of, int n_cols,
+                       int n_values)
 {
     run_finder *finders = sqlite3_malloc64(sizeof *finders * (sqlite3_uint64)(n_cols ? n_cols : 1));
-    if (!finders) return SQLITE_NOMEM;
+    double *values = sqlite3_malloc64(sizeof *values * (sqlite3_uint64)(n_values ? n_values : 1));
+    if (!finders || !values) {
+        sqlite3_free(finders);
+        sqlite3_free(values);
+        return SQLITE_NOMEM;
+    }
     for (int c = 0; c < n_cols; c++) run_finder_init(&finders[c], &d->defs[cols[c]].rule);
     d->n_found = 0;
     sqlite3_bind_int64(pass, 1, flight);
@@ -231,8 +264,9 @@ static int scan_flight(detector *d, sqlite3_stmt *pass, sqlite3_int64 flight,
         double t = column_number(pass, 0), lat = column_number(pass, 1),
                lon = column_number(pass, 2);
         if (isnan(t)) continue;
+        for (int k = 0; k < n_values; k++) values[k] = column_number(pass, 3 + k);
         for (int c = 0; c < n_cols; c++) {
-            int got = run_finder_step(&finders[c], t, column_number(pass, 3 + c), lat, lon, &ev);
+            int got = run_finder_step(&finders[c], t, values[value_of[c]], lat, lon, &ev);
             if (got < 0) {
                 rc = fail(d, "flight '%s': sample times must increase (t = %.17g)", flight_name, t);
                 goto done;
@@ -250,6 +284,7 @@ static int scan_flight(detector *d, sqlite3_stmt *pass, sqlite3_int64 flight,
 done:
     sqlite3_reset(pass);
     sqlite3_free(finders);
+    sqlite3_free(values);
     return rc;
 }
 
@@ -356,13 +391,13 @@ static int detect_all(detector *d, sqlite3_value *which, const char *only, sqlit
     int rc = load_definitions(d, only);
     if (rc == SQLITE_OK) rc = load_flights(d, which, &flights, &n_flights);
     sqlite3_stmt *del = NULL, *ins = NULL, *pass = NULL;
-    unsigned char *use = sqlite3_malloc64((sqlite3_uint64)d->n_defs + 1);
     int *cols = sqlite3_malloc64(sizeof *cols * ((sqlite3_uint64)d->n_defs + 1));
-    if (rc == SQLITE_OK && (!use || !cols)) rc = SQLITE_NOMEM;
+    int *value_of = sqlite3_malloc64(sizeof *value_of * ((sqlite3_uint64)d->n_defs + 1));
+    if (rc == SQLITE_OK && (!cols || !value_of)) rc = SQLITE_NOMEM;
     if (rc == SQLITE_OK && (sqlite3_prepare_v2(d->db, del_sql, -1, &del, NULL) != SQLITE_OK
                             || sqlite3_prepare_v2(d->db, ins_sql, -1, &ins, NULL) != SQLITE_OK))
         rc = fail(d, "cannot write table event: %s", sqlite3_errmsg(d->db));
-    int n_cols = 0;
+    int n_cols = 0, n_values = 0;
     const char *pass_vehicle = NULL;
     for (int f = 0; rc == SQLITE_OK && f < n_flights; f++) {
         const flight_row *fl = &flights[f];
@@ -371,8 +406,8 @@ static int detect_all(detector *d, sqlite3_value *which, const char *only, sqlit
             pass = NULL;
             n_cols = 0;
             for (int i = 0; i < d->n_defs; i++)
-                if ((use[i] = (unsigned char)applies(&d->defs[i], fl->vehicle))) cols[n_cols++] = i;
-            char *sql = pass_sql(d, use);
+                if (applies(&d->defs[i], fl->vehicle)) cols[n_cols++] = i;
+            char *sql = pass_sql(d, cols, n_cols, value_of, &n_values);
             if (!sql) { rc = SQLITE_NOMEM; break; }
             if (sqlite3_prepare_v2(d->db, sql, -1, &pass, NULL) != SQLITE_OK)
                 rc = fail(d, "flight '%s': %s", fl->name ? fl->name : "", sqlite3_errmsg(d->db));
@@ -380,15 +415,16 @@ static int detect_all(detector *d, sqlite3_value *which, const char *only, sqlit
             pass_vehicle = fl->vehicle;
             if (rc != SQLITE_OK) break;
         }
-        rc = n_cols ? scan_flight(d, pass, fl->id, fl->name ? fl->name : "", cols, n_cols) : SQLITE_OK;
+        rc = n_cols ? scan_flight(d, pass, fl->id, fl->name ? fl->name : "", cols, value_of,
+                                  n_cols, n_values) : SQLITE_OK;
         if (!n_cols) d->n_found = 0;
         if (rc == SQLITE_OK) rc = write_flight(d, del, ins, fl->id, only, n);
     }
     sqlite3_finalize(pass);
     sqlite3_finalize(del);
     sqlite3_finalize(ins);
-    sqlite3_free(use);
     sqlite3_free(cols);
+    sqlite3_free(value_of);
     for (int f = 0; f < n_flights; f++) {
         sqlite3_free(flights[f].name);
         sqlite3_free(flights[f].vehicle);

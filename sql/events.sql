@@ -16,11 +16,13 @@ INSERT INTO event_definition (name, description, source, condition, quantity, un
 VALUES
     -- The paper's model: the VRS region of Johnson's inflow model, scaled by
     -- the hover induced velocity vh of the sample's weight, rotor and density.
-    -- Peak: the normalized margin (negative inside): caution inside, warning
-    -- 0.1 vh deep, critical 0.25 vh deep (our choice of levels).
+    -- Quantity: the normalized margin, negative inside; caution at 0 (inside,
+    -- or exactly on the boundary: the same samples as in_vrs = 1 but for
+    -- those, and the column is shared with vrs_proximity, so it is computed
+    -- once), warning 0.1 vh deep, critical 0.25 vh deep (our levels).
     ('vrs', 'inside the vortex ring state region (Johnson''s boundary scaled by vh) for at least 1 s',
      'Gavrilovski, Collins, Mavris, AHS Forum 72 (2016), "Vortex Ring State Model use in HFOQA"; Johnson, NASA/TP-2005-213477',
-     'in_vrs = 1', 'vrs_margin_norm', 'vh', 'min', 0, -0.1, -0.25, 1.0, 0.5, NULL),
+     NULL, 'vrs_margin_norm', 'vh', 'min', 0, -0.1, -0.25, 1.0, 0.5, NULL),
 
     -- Proximity: within 0.2 vh of the region for at least 2 s (the margin
     -- band open-source FDM practice watches); warning within 0.1 vh,

@@ -139,3 +139,12 @@ SELECT 'rollover_risk: no boundary, no event', hfdm_detect(2, 'rollover_risk') =
 SELECT 'standard set: the sinks of flight 1 at 50 m lasting 2 s (max_gap 0.5 s joins 12-13 and 13.375-14.5)',
        group_concat(t_start || '-' || t_end || ':' || level, ' ') = '2.0-4.0:2 12.0-14.5:1'
 FROM event WHERE definition = 'high_descent_low_height';
+
+-- Two definitions with the same column share it (computed once); each keeps
+-- its own thresholds and durations.
+INSERT INTO event_definition (name, quantity, caution, warning, min_duration, max_gap)
+VALUES ('sink twin', '-vz', 8, 12, 0, 0.25);
+SELECT 'a shared column, its own thresholds', hfdm_detect(1) > 0;
+SELECT 'the twin of sink: 9 at t = 3 alone, 12 from 6 to 6.5 s',
+       runs = '3.0-3.0:1:9.0@3.0:1 6.0-6.5:2:12.0@6.0:5' FROM ev WHERE definition = 'sink twin';
+SELECT 'sink unchanged beside its twin', count(*) = 3 FROM event WHERE definition = 'sink' AND flight = 1;

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# test_events.sh: the standard event set on the example export
+# (examples/data/vrs_flight.csv: three VRS encounters and a normal steep
+# final approach), end to end: hfdm-import, sql/events.sql,
+# sql/detect-events.sql, sql/compare-vrs.sql. TAP lines.
+#
+# Expected from the export's script (examples/data/make_vrs_flight.py): the
+# encounters are the descents of 2500-2700 ft/min from a near-hover at about
+# 200-230, 320-350 and 420-450 s; the final approach (about 530 ft/min below
+# 30 kt) is outside the boundary scaled by vh.
+set -u
+cd "$(dirname "$0")/../.." || exit 2
+B=${HFDM_BUILD:-build}
+sqlite=(sqlite3 -batch)
+if [ "${HFDM_SAN:-}" = 1 ]; then
+    sqlite=(env "LD_PRELOAD=$(gcc -print-file-name=libasan.so):$(gcc -print-file-name=libubsan.so)" sqlite3 -batch)
+fi
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+DB=$T/f.db
+ok() { if [ "$1" = "$2" ]; then echo "ok - $3"; else echo "not ok - $3"; echo "#   got:  $1"; echo "#   want: $2"; fi; }
+q() { "${sqlite[@]}" -cmd ".load $B/hfdm" "$DB" "$@" 2>&1; }
+
+"$B/hfdm-import" -q -m examples/maps/generic.map "$DB" examples/data/vrs_flight.csv
+"${sqlite[@]}" "$DB" < sql/vehicles.sql
+"${sqlite[@]}" "$DB" < sql/events.sql
+"$B/hfdm-import" -q -m examples/maps/generic.map --vehicle Bo105 "$DB" examples/data/vrs_flight.csv
+n=$("${sqlite[@]}" -cmd ".load $B/hfdm" "$DB" < sql/detect-events.sql 2>&1)
+ok "$n" 10 "detect-events.sql: 10 events"
+ok "$(q "SELECT group_concat(t_start || '-' || t_end || ':' || level_name, ' ') FROM (SELECT * FROM event WHERE definition = 'vrs' ORDER BY t_start)")" \
+   "203.5-228.0:critical 323.5-348.5:critical 423.5-448.0:critical" "vrs: the three encounters"
+ok "$(q "SELECT count(*) FROM event e JOIN event p ON p.flight = e.flight AND p.definition = 'vrs_proximity' AND p.t_start < e.t_start AND p.t_end >= e.t_end WHERE e.definition = 'vrs'")" \
+   3 "vrs_proximity: each encounter inside a proximity event that starts earlier"
+ok "$("${sqlite[@]}" "$DB" < sql/compare-vrs.sql | head -n 1)" "vrs_flight|3|4|3|0|1" \
+   "compare-vrs.sql: the rule finds the three and one more, the model nothing the rule misses"
+ok "$(q "SELECT found_by, rule_start, rule_end, rule_level FROM vrs_comparison WHERE found_by <> 'both'")" \
+   "rule only|520.5|542.5|1" "the rule alone flags the normal final approach (caution)"
+ok "$(q "SELECT hfdm_detect()"; q "SELECT count(*) FROM event")" "10
+10" "detecting again: the same 10 events"
+exit 0
