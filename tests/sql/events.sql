@@ -134,6 +134,10 @@ SELECT 'rollover_risk: from 1 s (2.5 s to rollover) to 2.5 s (1.5 s), warning',
        t_start = 1 AND t_end = 2.5 AND level = 2 AND abs(peak - 1.5) < 1e-9 AND t_peak = 2.125
 FROM event WHERE definition = 'rollover_risk' AND flight = 2;
 SELECT 'rollover_risk: one event', count(*) = 1 FROM event WHERE definition = 'rollover_risk';
+UPDATE rollover_boundary SET vehicle = 'bo105', sweep = 'bo105';
+SELECT 'rollover_risk: a boundary named in lower case (lut/rollover_bo105.sql)',
+       hfdm_detect(2, 'rollover_risk') = 1
+       AND (SELECT t_start = 1 AND t_end = 2.5 FROM event WHERE definition = 'rollover_risk');
 DELETE FROM rollover_boundary;
 SELECT 'rollover_risk: no boundary, no event', hfdm_detect(2, 'rollover_risk') = 0;
 SELECT 'standard set: the sinks of flight 1 at 50 m lasting 2 s (max_gap 0.5 s joins 12-13 and 13.375-14.5)',
