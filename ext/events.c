@@ -11,11 +11,12 @@ SQLITE_EXTENSION_INIT3
 ** hfdm_detect reads event_definition (sql/schema.sql, version 2) and, per
 ** flight, runs ONE statement over view sample_derived that holds every
 ** applicable definition as one column, CASE WHEN phase AND condition THEN
-** quantity END (so a quantity is computed only where its condition holds),
-** streams the flight's samples in time order once and feeds one run finder
-** per definition. The flight's unreviewed events (of the definition, if one
-** is named) are replaced; reviewed ones are kept and updated in place when
-** detected again. Everything is one savepoint: all or nothing.
+** quantity END (so a quantity is computed only where its condition holds;
+** definitions with the same column share it), streams the flight's samples
+** in time order once and feeds one run finder per definition. The flight's
+** unreviewed events (of the definition, if one is named) are replaced;
+** reviewed ones are kept and updated in place when detected again.
+** Everything is one savepoint: all or nothing.
 **
 ** The conditions and quantities are SQL taken from a table and run on the
 ** caller's connection, with the caller's privileges (an authorizer, a
@@ -50,7 +51,6 @@ typedef struct {
 
 typedef struct {
     sqlite3 *db;
-    sqlite3_context *ctx;
     definition *defs;
     int n_defs;
     found_event *found;
@@ -460,7 +460,6 @@ static void detect_func(sqlite3_context *ctx, int argc, sqlite3_value **argv)
     }
     detector d;
     memset(&d, 0, sizeof d);
-    d.ctx = ctx;
     d.db = sqlite3_context_db_handle(ctx);
     sqlite3_value *which = argc >= 1 && sqlite3_value_type(argv[0]) != SQLITE_NULL ? argv[0] : NULL;
     const char *only = argc >= 2 ? (const char *)sqlite3_value_text(argv[1]) : NULL;
