@@ -2,6 +2,7 @@
 ** vrs.c: SQL functions for the vortex ring state (model/vrs.h).
 **
 **   vrs_margin(vx, vz, vh)             signed distance to the VRS region, < 0 inside
+**   vrs_margin_norm(vx, vz, vh)        the same in units of vh
 **   in_vrs(vx, vz, vh)                 1 inside the region, else 0
 **   vrs_onset(vx, vh), vrs_exit(vx, vh)  vertical speed of the band's edges
 **   induced_velocity(vx, vz, vh [, kappa, f])  Johnson's mean induced velocity
@@ -50,6 +51,15 @@ static void margin_func(sqlite3_context *ctx, int argc, sqlite3_value **argv)
     double x, z, vh;
     (void)argc;
     if (read_state(ctx, argv, &x, &z, &vh)) sqlite3_result_double(ctx, vh * vrs_margin(x, z));
+}
+
+/* The margin in units of vh: one evaluation of vh where a view would write
+** vrs_margin(vx, vz, vh) / vh (SQLite evaluates each reference anew). */
+static void margin_norm_func(sqlite3_context *ctx, int argc, sqlite3_value **argv)
+{
+    double x, z, vh;
+    (void)argc;
+    if (read_state(ctx, argv, &x, &z, &vh)) sqlite3_result_double(ctx, vrs_margin(x, z));
 }
 
 static void in_vrs_func(sqlite3_context *ctx, int argc, sqlite3_value **argv)
@@ -105,6 +115,7 @@ static void hover_func(sqlite3_context *ctx, int argc, sqlite3_value **argv)
 
 static const hfdm_function vrs_functions[] = {
     {"vrs_margin", 3, HFDM_PURE, margin_func},
+    {"vrs_margin_norm", 3, HFDM_PURE, margin_norm_func},
     {"in_vrs", 3, HFDM_PURE, in_vrs_func},
     {"vrs_onset", 2, HFDM_PURE, onset_func},
     {"vrs_exit", 2, HFDM_PURE, exit_func},

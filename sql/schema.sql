@@ -404,12 +404,13 @@ FROM (SELECT *,
 --   vz    vertical speed (positive up), as air-relative (no vertical wind)
 --   vh    hover_induced_velocity(thrust = mass g0, rho, rotor radius)
 --   vrs_margin       vrs_margin(vx, vz, vh): m/s, negative inside Johnson's region
---   vrs_margin_norm  the same in units of vh
+--   vrs_margin_norm  vrs_margin_norm(vx, vz, vh): the same in units of vh (one
+--                    evaluation of vh, which a division would repeat)
 --   in_vrs           in_vrs(vx, vz, vh)
 CREATE VIEW sample_derived AS
 SELECT *,
        vrs_margin(vx, vz, vh) AS vrs_margin,
-       vrs_margin(vx, vz, vh) / vh AS vrs_margin_norm,
+       vrs_margin_norm(vx, vz, vh) AS vrs_margin_norm,
        in_vrs(vx, vz, vh) AS in_vrs
 FROM (SELECT *,
              coalesce(tas, ias * sqrt(1.225 / rho), ground_speed) AS vx,

@@ -286,7 +286,9 @@ int main(int argc, char **argv)
         sqlite3_free(err);
         return 1;
     }
-    if (exec(db, "PRAGMA cache_size = -262144; DELETE FROM event; DELETE FROM event_definition")
+    /* the views and definitions of this tree, also on a cached fleet */
+    if (exec(db, "PRAGMA cache_size = -262144") || exec_file(db, "sql/schema.sql")
+        || exec(db, "DELETE FROM event; DELETE FROM event_definition")
         || exec_file(db, "sql/events.sql"))
         return 1;
     sqlite3_int64 rows = 0, events = 0, defs = 0;

@@ -152,3 +152,19 @@ SELECT 'a shared column, its own thresholds', hfdm_detect(1) > 0;
 SELECT 'the twin of sink: 9 at t = 3 alone, 12 from 6 to 6.5 s',
        runs = '3.0-3.0:1:9.0@3.0:1 6.0-6.5:2:12.0@6.0:5' FROM ev WHERE definition = 'sink twin';
 SELECT 'sink unchanged beside its twin', count(*) = 3 FROM event WHERE definition = 'sink' AND flight = 1;
+
+-- vrs_margin_norm(): the margin in units of vh, with one evaluation of vh.
+SELECT 'vrs_margin_norm is vrs_margin / vh',
+       abs(vrs_margin_norm(2, -8, 9.1) - vrs_margin(2, -8, 9.1) / 9.1) < 1e-12
+       AND abs(vrs_margin_norm(300, -1400, 2120) - vrs_margin(300, -1400, 2120) / 2120) < 1e-12;
+SELECT 'vrs_margin_norm: scale-free', abs(vrs_margin_norm(1, -5, 10) - vrs_margin_norm(0.1, -0.5, 1)) < 1e-12;
+SELECT 'vrs_margin_norm: hover is 0.45 vh above the onset', abs(vrs_margin_norm(0, 0, 10) - 0.45) < 1e-3;
+SELECT 'vrs_margin_norm: NULL in, NULL out; vh <= 0 is NULL',
+       vrs_margin_norm(NULL, 1, 1) IS NULL AND vrs_margin_norm(1, 'x', 1) IS NULL
+       AND vrs_margin_norm(1, 1, 0) IS NULL AND vrs_margin_norm(1, 1, -1) IS NULL;
+SELECT 'vrs_margin_norm: deterministic and innocuous',
+       (SELECT flags & 0x200800 = 0x200800 FROM pragma_function_list WHERE name = 'vrs_margin_norm');
+SELECT 'hfdm_detect: DIRECTONLY, not deterministic',
+       (SELECT min(flags & 0x80000 = 0x80000 AND flags & 0x800 = 0) FROM pragma_function_list WHERE name = 'hfdm_detect');
+SELECT 'run_start: a window function, deterministic and innocuous',
+       (SELECT min(type = 'w' AND flags & 0x200800 = 0x200800) FROM pragma_function_list WHERE name = 'run_start');
