@@ -19,17 +19,19 @@ VALUES
     -- Quantity: the normalized margin, negative inside; caution at 0 (inside,
     -- or exactly on the boundary: the same samples as in_vrs = 1 but for
     -- those, and the column is shared with vrs_proximity, so it is computed
-    -- once), warning 0.1 vh deep, critical 0.25 vh deep (our levels).
+    -- once), warning 0.1 vh deep, critical 0.25 vh deep (our levels). A dip
+    -- of under 1 s across the boundary (a descent grazing the exit curve at
+    -- 1.5 vh) stays one encounter: max_gap 1 s.
     ('vrs', 'inside the vortex ring state region (Johnson''s boundary scaled by vh) for at least 1 s',
      'Gavrilovski, Collins, Mavris, AHS Forum 72 (2016), "Vortex Ring State Model use in HFOQA"; Johnson, NASA/TP-2005-213477',
-     NULL, 'vrs_margin_norm', 'vh', 'min', 0, -0.1, -0.25, 1.0, 0.5, NULL),
+     NULL, 'vrs_margin_norm', 'vh', 'min', 0, -0.1, -0.25, 1.0, 1.0, NULL),
 
     -- Proximity: within 0.2 vh of the region for at least 2 s (the margin
     -- band open-source FDM practice watches); warning within 0.1 vh,
     -- critical inside.
     ('vrs_proximity', 'VRS margin under 0.2 vh for at least 2 s',
      'open-source FDM practice (reference/fdm-practice.md): 0.2 vh risk band',
-     NULL, 'vrs_margin_norm', 'vh', 'min', 0.2, 0.1, 0, 2.0, 0.5, NULL),
+     NULL, 'vrs_margin_norm', 'vh', 'min', 0.2, 0.1, 0, 2.0, 1.0, NULL),
 
     -- The traditional rule, for comparison with the model (sql/compare-vrs.sql):
     -- at least 300 ft/min (1.524 m/s) of descent below translational lift

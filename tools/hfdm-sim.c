@@ -70,7 +70,9 @@ static const char *const usage =
 "\n"
 "Columns (the unit ends each name): t_s time; lat_deg, lon_deg position from the\n"
 "reference point (flat earth); alt_press_ft pressure altitude; hagl_ft height of\n"
-"the gear above the ground; tas_kt true airspeed; gs_kt ground speed; vs_fpm\n"
+"the gear above the ground; tas_kt true airspeed as a pitot-static system reads\n"
+"it (the air velocity along body x, 0 when flying backwards: in a vertical\n"
+"descent it reads nearly 0, not the descent rate); gs_kt ground speed; vs_fpm\n"
 "vertical speed (up positive); pitch_deg, roll_deg, heading_deg attitudes;\n"
 "p_dps, q_dps, r_dps body rates; nz_g load factor (specific force along -z body);\n"
 "coll_pct, lon_pct, lat_pct, ped_pct control positions; nr_pct rotor speed;\n"
@@ -212,8 +214,7 @@ static void record(const heli *h, const options *o, double t, const double *y, d
     *r++ = o->ref[1] + y[RB_Y] / (EARTH_RADIUS * cos(lat0)) / DEG;
     *r++ = -y[RB_Z] / FT;   /* the standard column: altitude is pressure altitude */
     *r++ = (-y[RB_Z] - h->env.ground_elevation - gear_rest) / FT;
-    *r++ = sqrt(out.vel_air_b[0] * out.vel_air_b[0] + out.vel_air_b[1] * out.vel_air_b[1]
-                + out.vel_air_b[2] * out.vel_air_b[2]) / KT;
+    *r++ = fmax(out.vel_air_b[0], 0) / KT;   /* what a pitot along body x reads */
     *r++ = hypot(ve[0], ve[1]) / KT;
     *r++ = -ve[2] / FT * 60;
     *r++ = y[RB_THETA] / DEG;
