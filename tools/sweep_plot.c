@@ -15,6 +15,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "svg.h"
 #include "sweep.h"
 
 #define PX 90.0        /* plot area: left, top, size */
@@ -62,33 +63,13 @@ static double sy(const map *m, double ped)
     return PY + PS - PS * (ped - m->ped[0]) / (m->ped[m->nj - 1] - m->ped[0]);
 }
 
-static void xml_text(FILE *f, const char *s)
-{
-    for (; *s; s++) {
-        switch (*s) {
-        case '&': fputs("&amp;", f); break;
-        case '<': fputs("&lt;", f); break;
-        case '>': fputs("&gt;", f); break;
-        case '"': fputs("&quot;", f); break;
-        default: fputc(*s, f);
-        }
-    }
-}
-
-/* Round tick spacing (1, 2 or 5 times a power of ten) for about 6 ticks. */
-static double tick_step(double range)
-{
-    double raw = range / 6, p = pow(10, floor(log10(raw))), r = raw / p;
-    return (r < 1.5 ? 1 : r < 3.5 ? 2 : r < 7.5 ? 5 : 10) * p;
-}
-
 static void axes(FILE *f, const map *m)
 {
     fprintf(f, "<rect x=\"%g\" y=\"%g\" width=\"%g\" height=\"%g\" fill=\"none\" "
             "stroke=\"#000\"/>\n", PX, PY, PS, PS);
     for (int ax = 0; ax < 2; ax++) {
         double lo = ax ? m->ped[0] : m->cyc[0], hi = ax ? m->ped[m->nj - 1] : m->cyc[m->ni - 1];
-        double step = tick_step(hi - lo);
+        double step = svg_tick_step(hi - lo);
         for (double t = ceil(lo / step) * step; t <= hi + 1e-9 * step; t += step) {
             char label[32];
             sweep_format_double(label, sizeof label, fabs(t) < 1e-9 * step ? 0 : t);
@@ -188,7 +169,7 @@ static void colour_bar(FILE *f, const map_style *s)
     }
     fprintf(f, "<rect x=\"%g\" y=\"%g\" width=\"%g\" height=\"%g\" fill=\"none\" "
             "stroke=\"#000\"/>\n", x, PY, w, PS);
-    double step = tick_step(s->hi - s->lo > 0 ? s->hi - s->lo : 1);
+    double step = svg_tick_step(s->hi - s->lo > 0 ? s->hi - s->lo : 1);
     for (double t = ceil(s->lo / step) * step; t <= s->hi + 1e-9 * step; t += step) {
         double y = PY + PS - PS * (s->hi > s->lo ? (t - s->lo) / (s->hi - s->lo) : 1);
         char label[32];
@@ -205,7 +186,7 @@ static void colour_bar(FILE *f, const map_style *s)
     }
     fprintf(f, "<text transform=\"translate(%g %g) rotate(-90)\" text-anchor=\"middle\">",
             x + w + 52, PY + PS / 2);
-    xml_text(f, s->unit_title);
+    svg_text(f, s->unit_title);
     fprintf(f, "</text>\n");
 }
 
@@ -213,20 +194,16 @@ static int write_map(const char *path, const map *m, const map_style *s)
 {
     FILE *f = fopen(path, "w");
     if (!f) return -1;
-    fprintf(f, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-            "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"%g\" "
-            "height=\"%g\" viewBox=\"0 0 %g %g\" font-family=\"sans-serif\" font-size=\"12\">\n"
-            "<rect width=\"100%%\" height=\"100%%\" fill=\"#fff\"/>\n",
-            PX + PS + 150, PY + PS + 60, PX + PS + 150, PY + PS + 60);
+    svg_begin(f, PX + PS + 150, PY + PS + 60, 1);
     fprintf(f, "<text x=\"%g\" y=\"%g\" text-anchor=\"middle\" font-size=\"14\">", PX + PS / 2,
             PY - 18);
-    xml_text(f, s->title);
+    svg_text(f, s->title);
     fprintf(f, "</text>\n");
     cells(f, m, s);
     for (int l = 0; l < s->n_levels; l++) contour(f, m, s->levels[l]);
     axes(f, m);
     colour_bar(f, s);
-    fprintf(f, "</svg>\n");
+    svg_end(f);
     return fclose(f) == 0 ? 0 : -1;
 }
 
@@ -299,15 +276,6 @@ static void map_free(map *m)
     memset(m, 0, sizeof *m);
 }
 
-static void safe_name(char *out, size_t n, const char *s)
-{
-    size_t k = 0;
-    for (; *s && k + 1 < n; s++, k++)
-        out[k] = (*s >= 'a' && *s <= 'z') || (*s >= 'A' && *s <= 'Z') || (*s >= '0' && *s <= '9')
-                 || *s == '.' || *s == '-' || *s == '_' ? *s : '_';
-    out[k] = 0;
-}
-
 /* All maps of one sweep; the number written, or -1. */
 static int plot_sweep(sqlite3 *db, const char *sweep, const char *vehicle, const char *dir,
                       const map_style *ttc_style, const map_style *roll_style)
@@ -339,7 +307,7 @@ static int plot_sweep(sqlite3 *db, const char *sweep, const char *vehicle, const
     sqlite3_bind_text(st, 1, sweep, -1, SQLITE_STATIC);
     int written = 0;
     char name[128];
-    safe_name(name, sizeof name, sweep);
+    svg_safe_name(name, sizeof name, sweep);
     while (sqlite3_step(st) == SQLITE_ROW) {
         double coll = sqlite3_column_double(st, 0);
         map ttc = {0}, roll = {0};
