@@ -148,6 +148,7 @@ void html_begin(FILE *f, const char *title)
           "body { font-family: sans-serif; margin: 1.5em; color: #222; max-width: 1150px; }\n"
           "h1 { font-size: 1.5em; } h2 { font-size: 1.2em; margin-top: 1.6em; }\n"
           "table { border-collapse: collapse; margin: 0.5em 0; }\n"
+          "table.summary { display: inline-table; vertical-align: top; margin-right: 2em; }\n"
           "th, td { border: 1px solid #bbb; padding: 0.2em 0.5em; text-align: left; }\n"
           "td.n { text-align: right; font-variant-numeric: tabular-nums; }\n"
           "th { background: #eee; }\n"
