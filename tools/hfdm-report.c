@@ -892,7 +892,7 @@ static int fleet_page(const report *r, const flight_row *fl, int n)
         fprintf(stderr, "hfdm-report: cannot write %s: %s\n", path, strerror(errno));
         return -1;
     }
-    if (!r->quiet) printf("%s (%d flights)\n", path, n);
+    if (!r->quiet) printf("%s (%d flight%s)\n", path, n, n == 1 ? "" : "s");
     return 0;
 }
 
