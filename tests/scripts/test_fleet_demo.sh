@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# test_fleet_demo.sh: runs examples/fleet_demo.sh against the build in
+# $HFDM_BUILD and checks what the analyst is shown: the three VRS encounters
+# of the VRS flight found by the boundary, the rule of thumb's extra alert on
+# the final approach outside the region, and the report. TAP lines.
+set -u
+cd "$(dirname "$0")/../.." || exit 2
+B=${HFDM_BUILD:-build}
+if [ "${HFDM_SAN:-}" = 1 ]; then
+    export HFDM_SQLITE3="env LD_PRELOAD=$(gcc -print-file-name=libasan.so):$(gcc -print-file-name=libubsan.so) sqlite3"
+fi
+ok() { if [ "$1" = 0 ]; then echo "ok - $2"; else echo "not ok - $2"; fi; }
+
+out=$(examples/fleet_demo.sh "$B" 2>&1); rc=$?
+ok $rc "examples/fleet_demo.sh $B exits 0"
+[ $rc = 0 ] || { sed 's/^/#   /' <<<"$out"; exit 1; }
+
+n=$(ls examples/data/*.csv | wc -l)
+got=$(sqlite3 -batch "$B/demo/fleet.db" "SELECT count(*) FROM flight")
+[ "$got" = "$n" ]; ok $? "every shipped flight is imported ($got of $n)"
+
+grep -q '^vrs_flight: 3 VRS encounters by the boundary' <<<"$out"
+ok $? "the boundary finds the three VRS encounters of the VRS flight"
+
+# the side-by-side table: flight n boundary rule margin verdict
+table=$(awk '$1 == "vrs_flight" && $2 ~ /^[0-9]+$/' <<<"$out")
+both=$(grep -c ' both *$' <<<"$table")
+[ "$both" = 3 ]; ok $? "the rule of thumb agrees on those three ($both)"
+awk '$6 == "both" && $5 + 0 >= 0 { bad = 1 } END { exit bad }' <<<"$table"
+ok $? "each of them is inside the region (negative margin)"
+rule_only=$(grep 'rule only' <<<"$table")
+[ "$(grep -c . <<<"$rule_only")" = 1 ] && awk '{ exit !($3 == "-" && $5 + 0 > 0) }' <<<"$rule_only"
+ok $? "the rule alone flags one more stretch, outside the region (positive margin)"
+
+[ -s "$B/demo/report/index.html" ] && [ -s "$B/demo/report/1-vrs_flight.html" ] &&
+    [ -s "$B/demo/report/1-vrs_flight.kml" ]
+ok $? "the report is written under $B/demo/report"
+exit 0

@@ -1,0 +1,141 @@
+#!/usr/bin/env bash
+# test_report.sh: hfdm-report end to end (TAP lines). Run from the repository
+# root by tests/run (HFDM_BUILD is the build directory).
+#
+# Builds a database of the shipped VRS flight (hfdm-import, sql/vehicles.sql,
+# sql/events.sql), detects its events (hfdm_detect() when the extension has
+# it, else sql/detect-events.sql), writes the report, and checks the pages
+# with tests/scripts/report_check.py (HTML and SVG parsed, numbers worked out
+# from the CSV). Then the options and errors, and, when Debian's chromium is
+# installed and this is not the sanitizer build, a headless screenshot of the
+# flight page that must not be blank (otherwise skipped).
+set -u
+cd "$(dirname "$0")/../.." || exit 2
+B=${HFDM_BUILD:-build}
+CSV=examples/data/vrs_flight.csv
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+DB=$TMP/flights.db
+sqlite3=(sqlite3)
+if [ "${HFDM_SAN:-}" = 1 ]; then
+    sqlite3=(env "LD_PRELOAD=$(gcc -print-file-name=libasan.so):$(gcc -print-file-name=libubsan.so)" sqlite3)
+fi
+
+ok() { if [ "$1" = 0 ]; then echo "ok - $2"; else echo "not ok - $2"; shift 2; for l in "$@"; do echo "#   $l"; done; fi; }
+
+# run ARGS...: the report tool, keeping status, stdout and stderr
+run() { "$B/hfdm-report" "$@" >"$TMP/out" 2>"$TMP/err"; status=$?; err=$(cat "$TMP/err"); }
+
+sqlite3 -batch -bail "$DB" < sql/schema.sql && sqlite3 -batch "$DB" < sql/vehicles.sql &&
+    sqlite3 -batch "$DB" < sql/events.sql
+ok $? "database with schema, vehicles and event definitions"
+"$B/hfdm-import" -q -m examples/maps/generic.map --vehicle Bo105 "$DB" "$CSV" &&
+    "$B/hfdm-import" -q -m examples/maps/generic.map --vehicle Bo105 --flight 'a&b <two>' "$DB" "$CSV"
+ok $? "hfdm-import: the VRS flight, twice (the second named 'a&b <two>')"
+
+if [ "$("${sqlite3[@]}" -batch -cmd ".load $B/hfdm" :memory: \
+        "SELECT count(*) FROM pragma_function_list WHERE name = 'hfdm_detect'")" != 0 ]; then
+    detect=("SELECT hfdm_detect()")
+else
+    detect=()
+fi
+if [ ${#detect[@]} -gt 0 ]; then
+    "${sqlite3[@]}" -batch -bail -cmd ".load $B/hfdm" "$DB" "${detect[0]}" >/dev/null
+else
+    "${sqlite3[@]}" -batch -bail -cmd ".load $B/hfdm" "$DB" < sql/detect-events.sql
+fi
+ok $? "events detected (${detect[0]:-sql/detect-events.sql})"
+n_vrs=$(sqlite3 -batch "$DB" "SELECT count(*) FROM event WHERE flight = 1 AND definition = 'vrs'")
+[ "$n_vrs" = 3 ]; ok $? "three VRS encounters in the VRS flight ($n_vrs)"
+
+run --db "$DB" --out "$TMP/report"
+ok $status "hfdm-report --db --out exits 0" "$err"
+[ -s "$TMP/report/index.html" ] && [ -s "$TMP/report/1-vrs_flight.html" ] &&
+    [ -s "$TMP/report/1-vrs_flight.kml" ] && [ -s "$TMP/report/2-a_b__two_.html" ]
+ok $? "it writes index.html and a page and a KML file per flight (names made safe)" "$(ls "$TMP/report")"
+
+out=$(/usr/bin/python3 tests/scripts/report_check.py "$TMP/report" "$DB" "$CSV" 2>&1)
+echo "$out"
+grep -q '^# all report checks passed' <<<"$out"
+ok $? "report_check.py ran to the end"
+
+grep -q '<title>Flight a&amp;b &lt;two&gt;</title>' "$TMP/report/2-a_b__two_.html"
+ok $? "a flight name with & and < is escaped in its page"
+
+run --db "$DB" --out "$TMP/one" --flight vrs_flight -q
+[ $status = 0 ] && [ -e "$TMP/one/1-vrs_flight.html" ] && [ ! -e "$TMP/one/2-a_b__two_.html" ] &&
+    [ "$(grep -c '<tr class="flight">' "$TMP/one/index.html")" = 1 ] && [ ! -s "$TMP/out" ]
+ok $? "--flight NAME writes that flight only; -q prints nothing" "$err"
+run --db "$DB" --out "$TMP/two" --flight 2 -q
+[ $status = 0 ] && [ -e "$TMP/two/2-a_b__two_.html" ] && [ ! -e "$TMP/two/1-vrs_flight.html" ]
+ok $? "--flight ID"
+
+# errors: exit status 2 and a message naming the problem
+run --db "$DB"
+[ $status = 2 ] && grep -q -- '--db and --out are required' <<<"$err"; ok $? "no --out: status 2" "$err"
+run --db "$DB" --out "$TMP/x" --flight nosuch
+[ $status = 2 ] && grep -q 'no such flight' <<<"$err"; ok $? "unknown flight: status 2" "$err"
+run --db "$DB" --out "$TMP/x" --ext "$TMP/nowhere"
+[ $status = 2 ] && grep -q 'cannot load the hfdm extension' <<<"$err"; ok $? "no extension: status 2" "$err"
+sqlite3 "$TMP/other.db" "CREATE TABLE t(x)"
+run --db "$TMP/other.db" --out "$TMP/x"
+[ $status = 2 ] && grep -q 'not an hfdm database' <<<"$err"; ok $? "not an hfdm database: status 2" "$err"
+run --db "$TMP/missing.db" --out "$TMP/x"
+[ $status = 2 ] && [ ! -e "$TMP/missing.db" ]; ok $? "a missing database is not created" "$err"
+
+# The page in a browser: a screenshot that is not blank, with the level-3 red
+# of the events table and the blue of the charts somewhere on it.
+if [ "${HFDM_SAN:-}" = 1 ]; then
+    echo "ok - # skip headless chromium: plain build only"
+elif ! command -v chromium >/dev/null 2>&1; then
+    echo "ok - # skip headless chromium: not installed (apt-get install chromium)"
+else
+    shot=$TMP/page.png
+    timeout 120 chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run \
+        --disable-background-networking --disable-component-update --disable-sync \
+        --user-data-dir="$TMP/chromium" --screenshot="$shot" --window-size=1200,1600 \
+        "file://$(realpath "$TMP/report/1-vrs_flight.html")" >/dev/null 2>&1
+    [ -s "$shot" ]; ok $? "chromium renders the flight page to a PNG"
+    px=$(/usr/bin/python3 - "$shot" <<'PY'
+import struct, sys, zlib
+data = open(sys.argv[1], "rb").read()
+assert data[:8] == b"\x89PNG\r\n\x1a\n"
+pos, idat, w = 8, b"", 0
+while pos < len(data):
+    n, kind = struct.unpack(">I4s", data[pos:pos + 8])
+    body = data[pos + 8:pos + 8 + n]
+    if kind == b"IHDR":
+        w, h, depth, ctype = struct.unpack(">IIBB", body[:10])
+    elif kind == b"IDAT":
+        idat += body
+    pos += 12 + n
+bpp = {2: 3, 6: 4}[ctype]
+raw, stride = zlib.decompress(idat), w * bpp
+prev, colours, red = bytearray(stride), set(), 0
+for y in range(h):
+    f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+    for i in range(stride):
+        a = line[i - bpp] if i >= bpp else 0
+        b, c = prev[i], prev[i - bpp] if i >= bpp else 0
+        if f == 1: line[i] = (line[i] + a) & 255
+        elif f == 2: line[i] = (line[i] + b) & 255
+        elif f == 3: line[i] = (line[i] + (a + b) // 2) & 255
+        elif f == 4:
+            p = a + b - c
+            pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+            line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+    for x in range(0, w, 3):
+        r, g, bl = line[x * bpp:x * bpp + 3]
+        colours.add((r, g, bl))
+        red += r > 180 and g < 60 and bl < 60
+    prev = line
+print(w, h, len(colours), red)
+PY
+)
+    read -r w h n_colours n_red <<<"$px"
+    [ "${w:-0}" = 1200 ] && [ "${h:-0}" = 1600 ]; ok $? "the screenshot is 1200 x 1600 ($px)"
+    [ "${n_colours:-0}" -ge 50 ]; ok $? "it is not blank ($n_colours colours)"
+    [ "${n_red:-0}" -ge 50 ]; ok $? "it shows the red of the level-3 VRS events ($n_red pixels)"
+    [ -n "${HFDM_REPORT_SHOT:-}" ] && cp "$shot" "$HFDM_REPORT_SHOT"
+fi
+exit 0
