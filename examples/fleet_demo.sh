@@ -2,8 +2,9 @@
 # examples/fleet_demo.sh BUILD_DIR: the analyst's demo (issue 5).
 #
 # What a flight data analyst does with hfdm on a day's recorder exports:
-#   1. creates the database (sql/schema.sql), the vehicles (sql/vehicles.sql)
-#      and the standard event definitions (sql/events.sql);
+#   1. creates the database (sql/schema.sql), the vehicles (sql/vehicles.sql),
+#      the standard event definitions (sql/events.sql) and the views for
+#      dashboards (sql/dashboard.sql);
 #   2. imports every shipped export, examples/data/*.csv (columns mapped by
 #      examples/maps/generic.map; all flown by the Bo105);
 #   3. detects the events (hfdm_detect() when the extension has it, else
@@ -35,6 +36,7 @@ echo "== 1. database $db: schema, vehicles, event definitions"
 $sqlite3 -batch -bail "$db" < sql/schema.sql
 $sqlite3 -batch -bail "$db" < sql/vehicles.sql
 $sqlite3 -batch -bail "$db" < sql/events.sql
+$sqlite3 -batch -bail "$db" < sql/dashboard.sql     # plain views for dashboards
 $sqlite3 -batch "$db" "SELECT count(*) || ' event definitions: ' || group_concat(name, ', ') FROM event_definition"
 
 echo

@@ -48,6 +48,23 @@ ok $? "events detected (${detect[0]:-sql/detect-events.sql})"
 n_vrs=$(sqlite3 -batch "$DB" "SELECT count(*) FROM event WHERE flight = 1 AND definition = 'vrs'")
 [ "$n_vrs" = 3 ]; ok $? "three VRS encounters in the VRS flight ($n_vrs)"
 
+# The dashboard views (sql/dashboard.sql) read without the extension, as
+# Grafana's, Metabase's and DB Browser's SQLite drivers do.
+sqlite3 -batch -bail "$DB" < sql/dashboard.sql
+ok $? "sql/dashboard.sql creates its views"
+for v in event_report flight_event_summary fleet_event_rate_level flight_summary fleet_event_rate \
+         sample_customary sample_phase flight_kml; do
+    got=$(/usr/bin/python3 -c "import sqlite3, sys; print(len(sqlite3.connect(sys.argv[1]).execute('SELECT * FROM $v').fetchall()))" "$DB" 2>&1)
+    [[ "$got" =~ ^[1-9][0-9]*$ ]]; ok $? "view $v reads without the extension ($got rows)" "$got"
+done
+same=$(sqlite3 -batch "$DB" "SELECT (SELECT count(*) FROM event_report) = (SELECT count(*) FROM event)
+    AND (SELECT sum(events) FROM flight_event_summary) = (SELECT count(*) FROM event)
+    AND (SELECT sum(events_level3) FROM flight_event_summary) = (SELECT count(*) FROM event WHERE level = 3)
+    AND (SELECT per_100_hours FROM fleet_event_rate_level WHERE definition = 'vrs')
+        = 100.0 * (SELECT count(*) FROM event WHERE definition = 'vrs')
+          / (SELECT sum(t_last - t_first) / 3600.0 FROM flight)")
+[ "$same" = 1 ]; ok $? "event_report, flight_event_summary and fleet_event_rate_level count the events of table event"
+
 run --db "$DB" --out "$TMP/report"
 ok $status "hfdm-report --db --out exits 0" "$err"
 [ -s "$TMP/report/index.html" ] && [ -s "$TMP/report/1-vrs_flight.html" ] &&

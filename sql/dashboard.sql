@@ -1,0 +1,60 @@
+-- dashboard.sql: plain views for dashboards (sqlite3 flights.db < sql/dashboard.sql).
+--
+-- Grafana's and Metabase's SQLite drivers and DB Browser for SQLite cannot
+-- load the hfdm extension: these views read only tables and plain views of
+-- sql/schema.sql, so that they work there. Run it after the schema (again
+-- after a schema upgrade: views are dropped and created anew). Units as in
+-- the schema (SI) plus the customary ones a dashboard shows (ft, kt, ft/min,
+-- minutes, hours); times of day in UTC as ISO 8601 text when the flight's
+-- date is known (Grafana's time columns), else NULL.
+
+DROP VIEW IF EXISTS event_report;
+DROP VIEW IF EXISTS flight_event_summary;
+DROP VIEW IF EXISTS fleet_event_rate_level;
+
+-- One row per detected event with its flight and definition: the events
+-- table of a dashboard.
+CREATE VIEW event_report AS
+SELECT e.id AS event, e.flight, f.name AS flight_name, f.vehicle, f.tail,
+       e.definition, d.description, e.level, e.review, e.note,
+       e.t_start, e.t_end, e.t_end - e.t_start AS duration, e.samples,
+       e.peak, e.t_peak, e.lat, e.lon,
+       strftime('%Y-%m-%dT%H:%M:%fZ', f.date, printf('%+.3f seconds', e.t_start)) AS start_utc,
+       strftime('%Y-%m-%dT%H:%M:%fZ', f.date, printf('%+.3f seconds', e.t_end)) AS end_utc
+FROM event e
+JOIN flight f ON f.id = e.flight
+LEFT JOIN event_definition d ON d.name = e.definition;
+
+-- One row per flight: flight_summary in customary units, with its events
+-- by level (false alarms counted apart).
+CREATE VIEW flight_event_summary AS
+SELECT s.flight, s.name, s.vehicle, s.tail, s.date, s.origin, s.destination,
+       s.samples, s.masked, s.duration / 60.0 AS duration_min, s.duration / 3600.0 AS hours,
+       s.max_pressure_altitude / 0.3048 AS max_pressure_altitude_ft,
+       s.max_height_agl / 0.3048 AS max_height_agl_ft,
+       s.max_ias * 3600 / 1852 AS max_ias_kt,
+       -s.min_vertical_speed * 60 / 0.3048 AS max_descent_rate_fpm,
+       degrees(s.max_abs_roll) AS max_abs_roll_deg,
+       count(e.id) FILTER (WHERE e.review <> 'false alarm') AS events,
+       count(e.id) FILTER (WHERE e.review <> 'false alarm' AND e.level IN (3, 'warning')) AS events_level3,
+       count(e.id) FILTER (WHERE e.review <> 'false alarm' AND e.level IN (2, 'caution')) AS events_level2,
+       count(e.id) FILTER (WHERE e.review <> 'false alarm' AND e.level = 1) AS events_level1,
+       count(e.id) FILTER (WHERE e.review = 'false alarm') AS false_alarms,
+       count(e.id) FILTER (WHERE e.review = 'new') AS not_reviewed
+FROM flight_summary s
+LEFT JOIN event e ON e.flight = s.flight
+GROUP BY s.flight;
+
+-- Events per 100 flight hours by definition and level over the whole fleet
+-- (fleet_event_rate splits by vehicle instead); false alarms left out.
+CREATE VIEW fleet_event_rate_level AS
+WITH fleet AS (
+    SELECT count(*) AS flights, sum(t_last - t_first) / 3600.0 AS flight_hours FROM flight
+)
+SELECT e.definition, d.description, e.level, count(*) AS events,
+       count(DISTINCT e.flight) AS flights_with_event, fleet.flights, fleet.flight_hours,
+       100.0 * count(*) / fleet.flight_hours AS per_100_hours
+FROM event e
+LEFT JOIN event_definition d ON d.name = e.definition, fleet
+WHERE e.review <> 'false alarm'
+GROUP BY e.definition, e.level;
