@@ -26,7 +26,8 @@ JOIN flight f ON f.id = e.flight
 LEFT JOIN event_definition d ON d.name = e.definition;
 
 -- One row per flight: flight_summary in customary units, with its events
--- by level (false alarms counted apart).
+-- by level (3, 2, 1; in schema version 2 critical, warning, caution; false
+-- alarms counted apart).
 CREATE VIEW flight_event_summary AS
 SELECT s.flight, s.name, s.vehicle, s.tail, s.date, s.origin, s.destination,
        s.samples, s.masked, s.duration / 60.0 AS duration_min, s.duration / 3600.0 AS hours,
@@ -36,8 +37,8 @@ SELECT s.flight, s.name, s.vehicle, s.tail, s.date, s.origin, s.destination,
        -s.min_vertical_speed * 60 / 0.3048 AS max_descent_rate_fpm,
        degrees(s.max_abs_roll) AS max_abs_roll_deg,
        count(e.id) FILTER (WHERE e.review <> 'false alarm') AS events,
-       count(e.id) FILTER (WHERE e.review <> 'false alarm' AND e.level IN (3, 'warning')) AS events_level3,
-       count(e.id) FILTER (WHERE e.review <> 'false alarm' AND e.level IN (2, 'caution')) AS events_level2,
+       count(e.id) FILTER (WHERE e.review <> 'false alarm' AND e.level = 3) AS events_level3,
+       count(e.id) FILTER (WHERE e.review <> 'false alarm' AND e.level = 2) AS events_level2,
        count(e.id) FILTER (WHERE e.review <> 'false alarm' AND e.level = 1) AS events_level1,
        count(e.id) FILTER (WHERE e.review = 'false alarm') AS false_alarms,
        count(e.id) FILTER (WHERE e.review = 'new') AS not_reviewed

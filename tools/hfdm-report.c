@@ -104,12 +104,37 @@ static void td_text(FILE *f, const char *s)
     fputs("</td>", f);
 }
 
+/* Levels 3, 2, 1 (schema version 2: critical, warning, caution). */
 static const char *level_colour(const event *e)
 {
     const char *l = e->level ? e->level : "";
-    if (e->level_int == 3 || strcmp(l, "warning") == 0) return "#d7191c";
-    if (e->level_int == 2 || strcmp(l, "caution") == 0) return "#f08a24";
+    if (e->level_int == 3 || strcmp(l, "critical") == 0) return "#d7191c";
+    if (e->level_int == 2 || strcmp(l, "warning") == 0) return "#f08a24";
     return "#e6c000";
+}
+
+/* Whether a table or view has a column (generated ones included). */
+static int has_column(sqlite3 *db, const char *table, const char *column)
+{
+    sqlite3_stmt *st;
+    int found = 0;
+    if (sqlite3_prepare_v2(db, "SELECT 1 FROM pragma_table_xinfo(?1) WHERE name = ?2", -1, &st,
+                           NULL) == SQLITE_OK) {
+        sqlite3_bind_text(st, 1, table, -1, SQLITE_STATIC);
+        sqlite3_bind_text(st, 2, column, -1, SQLITE_STATIC);
+        found = sqlite3_step(st) == SQLITE_ROW;
+    }
+    sqlite3_finalize(st);
+    return found;
+}
+
+/* The level as shown: "2", or "2 (warning)" where the schema names levels. */
+static const char *level_expr(sqlite3 *db)
+{
+    return has_column(db, "event", "level_name")
+               ? "CASE WHEN e.level_name IS NULL THEN e.level "
+                 "ELSE e.level || ' (' || e.level_name || ')' END"
+               : "e.level";
 }
 
 static int cmp_double(const void *a, const void *b)
@@ -233,23 +258,23 @@ static void events_free(event *e, int n)
 }
 
 /* The flight's events with their definition's description and, where the
-** schema has them, the quantity and its unit. */
+** schema has them, the quantity and its unit (event_definition.unit in
+** schema version 2, event_quantity.unit in version 1). */
 static int read_events(sqlite3 *db, long flight, event **out, int *n_out, char *err,
                        size_t err_len)
 {
-    static const char *const sql[2] = {
+    int v2_unit = has_column(db, "event_definition", "unit");
+    int v1_unit = !v2_unit && has_column(db, "event_quantity", "unit");
+    char *sql = sqlite3_mprintf(
         "SELECT e.definition, d.description, e.level, e.t_start, e.t_end, e.samples, e.peak, "
-        "e.t_peak, e.lat, e.lon, e.review, d.quantity, q.unit FROM event e "
-        "LEFT JOIN event_definition d ON d.name = e.definition "
-        "LEFT JOIN event_quantity q ON q.name = d.quantity "
+        "e.t_peak, e.lat, e.lon, e.review, d.quantity, %s, %s FROM event e "
+        "LEFT JOIN event_definition d ON d.name = e.definition %s "
         "WHERE e.flight = ? ORDER BY e.t_start, e.definition",
-        "SELECT e.definition, d.description, e.level, e.t_start, e.t_end, e.samples, e.peak, "
-        "e.t_peak, e.lat, e.lon, e.review, NULL, NULL FROM event e "
-        "LEFT JOIN event_definition d ON d.name = e.definition "
-        "WHERE e.flight = ? ORDER BY e.t_start, e.definition"};
+        v2_unit ? "d.unit" : v1_unit ? "q.unit" : "NULL", level_expr(db),
+        v1_unit ? "LEFT JOIN event_quantity q ON q.name = d.quantity" : "");
     sqlite3_stmt *st = NULL;
-    for (int k = 0; k < 2 && !st; k++)
-        if (sqlite3_prepare_v2(db, sql[k], -1, &st, NULL) != SQLITE_OK) st = NULL;
+    if (!sql || sqlite3_prepare_v2(db, sql, -1, &st, NULL) != SQLITE_OK) st = NULL;
+    sqlite3_free(sql);
     if (!st) {
         snprintf(err, err_len, "cannot read the events: %s", sqlite3_errmsg(db));
         return -1;
@@ -267,7 +292,7 @@ static int read_events(sqlite3 *db, long flight, event **out, int *n_out, char *
         event *v = &e[n++];
         v->definition = dup_col(st, 0);
         v->description = dup_col(st, 1);
-        v->level = dup_col(st, 2);
+        v->level = dup_col(st, 13);
         v->level_int = sqlite3_column_type(st, 2) == SQLITE_INTEGER ? sqlite3_column_int(st, 2) : 0;
         v->t_start = num_col(st, 3);
         v->t_end = num_col(st, 4);
@@ -602,7 +627,10 @@ static void td_peak(FILE *f, const event *e)
             svg_text(f, to);
         } else {
             fprintf(f, "%.4g", e->peak);
-            if (*u && strcmp(u, "1") != 0) fprintf(f, " "), svg_text(f, u);
+            if (*u && strcmp(u, "1") != 0) {
+                fputc(' ', f);
+                svg_text(f, u);
+            }
         }
     }
     fputs("</td>", f);
@@ -814,16 +842,18 @@ static int flight_page(const report *r, flight_row *fr)
 
 static void rates_table(FILE *f, const report *r)
 {
-    static const char sql[] =
+    char *sql = sqlite3_mprintf(
         "WITH chosen AS (SELECT f.id, f.t_last - f.t_first AS duration FROM flight f WHERE "
         FLIGHT_FILTER "), hours AS (SELECT sum(duration) / 3600.0 AS h FROM chosen) "
-        "SELECT e.definition, d.description, e.level, count(*), count(DISTINCT e.flight), "
-        "100.0 * count(*) / hours.h FROM event e JOIN chosen c ON c.id = e.flight "
+        "SELECT e.definition, d.description, %s, count(*), count(DISTINCT e.flight), "
+        "100.0 * count(*) / hours.h, e.level FROM event e JOIN chosen c ON c.id = e.flight "
         "LEFT JOIN event_definition d ON d.name = e.definition, hours "
         "WHERE e.review <> 'false alarm' GROUP BY e.definition, e.level "
-        "ORDER BY e.level DESC, e.definition";
-    sqlite3_stmt *st;
-    if (sqlite3_prepare_v2(r->db, sql, -1, &st, NULL) != SQLITE_OK) {
+        "ORDER BY e.level DESC, e.definition", level_expr(r->db));
+    sqlite3_stmt *st = NULL;
+    int rc = sql ? sqlite3_prepare_v2(r->db, sql, -1, &st, NULL) : SQLITE_NOMEM;
+    sqlite3_free(sql);
+    if (rc != SQLITE_OK) {
         fputs("<p class=\"note\">No event rates: ", f);
         svg_text(f, sqlite3_errmsg(r->db));
         fputs("</p>\n", f);
@@ -835,11 +865,11 @@ static void rates_table(FILE *f, const report *r)
           "<th>per 100 flight hours</th></tr></thead>\n<tbody>\n", f);
     while (sqlite3_step(st) == SQLITE_ROW) {
         event e = {0};
-        e.level_int = sqlite3_column_type(st, 2) == SQLITE_INTEGER ? sqlite3_column_int(st, 2) : 0;
+        e.level_int = sqlite3_column_type(st, 6) == SQLITE_INTEGER ? sqlite3_column_int(st, 6) : 0;
         char cls[40];
         if (e.level_int) snprintf(cls, sizeof cls, "level%d", e.level_int);
-        else svg_safe_name(cls, sizeof cls, (const char *)sqlite3_column_text(st, 2) ?
-                           (const char *)sqlite3_column_text(st, 2) : "");
+        else svg_safe_name(cls, sizeof cls, (const char *)sqlite3_column_text(st, 6) ?
+                           (const char *)sqlite3_column_text(st, 6) : "");
         fprintf(f, "<tr class=\"rate %s\">", cls);
         for (int c = 0; c < 3; c++) td_text(f, (const char *)sqlite3_column_text(st, c));
         td(f, "%.0f", num_col(st, 3));

@@ -152,9 +152,9 @@ void html_begin(FILE *f, const char *title)
           "th, td { border: 1px solid #bbb; padding: 0.2em 0.5em; text-align: left; }\n"
           "td.n { text-align: right; font-variant-numeric: tabular-nums; }\n"
           "th { background: #eee; }\n"
-          "tr.level3 td:first-child, tr.warning td:first-child { border-left: 6px solid #d7191c; }\n"
-          "tr.level2 td:first-child, tr.caution td:first-child { border-left: 6px solid #fdae61; }\n"
-          "tr.level1 td:first-child { border-left: 6px solid #ffd700; }\n"
+          "tr.level3 td:first-child, tr.critical td:first-child { border-left: 6px solid #d7191c; }\n"
+          "tr.level2 td:first-child, tr.warning td:first-child { border-left: 6px solid #f08a24; }\n"
+          "tr.level1 td:first-child, tr.caution td:first-child { border-left: 6px solid #e6c000; }\n"
           "p.note { color: #555; font-size: 0.9em; max-width: 60em; }\n"
           "figure { margin: 1em 0; } figcaption { color: #555; font-size: 0.9em; max-width: 60em; }\n"
           "</style></head>\n<body>\n", f);

@@ -200,7 +200,9 @@ rows = ev_tables[0]["rows"][1:] if ev_tables else []
 check(len(rows) == len(events) and len(events) >= 3,
       "the events table has a row per event of table event (%d)" % len(events), len(rows))
 want_desc = dict(db.execute("SELECT name, description FROM event_definition"))
-got = [(r["cells"][0], r["cells"][2], float(r["cells"][3]), float(r["cells"][4])) for r in rows]
+# a level reads "2", or "2 (warning)" where the schema names levels
+got = [(r["cells"][0], r["cells"][2].split()[0], float(r["cells"][3]), float(r["cells"][4]))
+       for r in rows]
 check(got == [(d, str(l), a, b) for d, l, a, b in events],
       "... with each event's definition, level, start and end", got[:3])
 check(all(r["cells"][1] == want_desc.get(r["cells"][0]) for r in rows),
@@ -288,7 +290,8 @@ check(index.scripts == 0 and not index.external, "the fleet page is self-contain
 flights = db.execute("SELECT id, name, t_last - t_first FROM flight ORDER BY id").fetchall()
 hours = sum(d for _, _, d in flights) / 3600
 rates = [t for t in index.tables if t["class"] == "rates"]
-rate_rows = {(r["cells"][0], r["cells"][2]): r["cells"] for r in (rates[0]["rows"][1:] if rates else [])}
+rate_rows = {(r["cells"][0], r["cells"][2].split()[0]): r["cells"]
+             for r in (rates[0]["rows"][1:] if rates else [])}
 want = db.execute("SELECT definition, level, count(*) FROM event WHERE review <> 'false alarm' "
                   "GROUP BY definition, level").fetchall()
 check(len(rate_rows) == len(want), "the fleet page has a rate per definition and level",
