@@ -571,7 +571,8 @@ static void fig_track(FILE *f, const samples *s, const event *e, int n_e)
     svg_chart_clip_begin(f, &c, "clip7");
     fputs("<path class=\"track-line\" fill=\"none\" stroke=\"#2b83ba\" stroke-width=\"1.5\" d=\"", f);
     int pen = 0;
-    for (long i = 0; i < s->n; i++) {
+    long stride = s->n > 3000 ? (s->n + 2999) / 3000 : 1;   /* about 3000 points */
+    for (long i = 0; i < s->n; i += stride) {
         if (!isfinite(s->lat[i]) || !isfinite(s->lon[i])) { pen = 0; continue; }
         fprintf(f, "%c%.1f %.1f", pen ? 'L' : 'M', svg_chart_x(&c, (s->lon[i] - lon0) * kx),
                 svg_chart_y(&c, (s->lat[i] - lat0) * ky));
