@@ -151,6 +151,7 @@ void html_begin(FILE *f, const char *title)
           "table.summary { display: inline-table; vertical-align: top; margin-right: 2em; }\n"
           "th, td { border: 1px solid #bbb; padding: 0.2em 0.5em; text-align: left; }\n"
           "td.n { text-align: right; font-variant-numeric: tabular-nums; }\n"
+          "table.events td:nth-child(3), table.rates td:nth-child(3) { white-space: nowrap; }\n"
           "th { background: #eee; }\n"
           "tr.level3 td:first-child, tr.critical td:first-child { border-left: 6px solid #d7191c; }\n"
           "tr.level2 td:first-child, tr.warning td:first-child { border-left: 6px solid #f08a24; }\n"
