@@ -106,6 +106,14 @@ SELECT printf('%s: %d VRS encounters by the boundary, %d by the rule of thumb', 
 FROM flight f ORDER BY f.name;
 SQL
 
+# The schema's own comparison (view vrs_comparison, schema version 2), when there.
+if [ -f sql/compare-vrs.sql ] && [ "$($sqlite3 -batch "$db" \
+        "SELECT count(*) FROM sqlite_schema WHERE name = 'vrs_comparison'")" != 0 ]; then
+    echo
+    echo "   event by event (sql/compare-vrs.sql; peaks: margin in vh, descent rate in ft/min):"
+    $sqlite3 -batch -header -column "$db" < sql/compare-vrs.sql
+fi
+
 echo
 echo "== 5. report"
 "$B/hfdm-report" --db "$db" --ext "$B/hfdm" --out "$demo/report"

@@ -23,7 +23,7 @@ grep -q '^vrs_flight: 3 VRS encounters by the boundary' <<<"$out"
 ok $? "the boundary finds the three VRS encounters of the VRS flight"
 
 # the side-by-side table: flight n boundary rule margin verdict
-table=$(awk '$1 == "vrs_flight" && $2 ~ /^[0-9]+$/' <<<"$out")
+table=$(awk '$1 == "vrs_flight" && $2 ~ /^[0-9]+$/ && $4 ~ /-/' <<<"$out")
 both=$(grep -c ' both *$' <<<"$table")
 [ "$both" = 3 ]; ok $? "the rule of thumb agrees on those three ($both)"
 awk '$6 == "both" && $5 + 0 >= 0 { bad = 1 } END { exit bad }' <<<"$table"
