@@ -39,7 +39,7 @@ UNITS      = $(UNIT_SRC:tests/unit/%.c=$(B)/tests/%)
 BENCHES    = $(BENCH_SRC:tests/bench/%.c=$(B)/bench/%)
 DOUBLES    = $(DOUBLE_SRC:tests/double/%.c=$(B)/tests/%)
 
-.PHONY: all test bench demo deps deps-check node-deps clean
+.PHONY: all test bench demo boundary deps deps-check node-deps clean
 all: $(B)/hfdm.so $(TOOLS) $(UNITS) $(DOUBLES)
 
 $(B)/obj/%.o: %.c
@@ -69,6 +69,7 @@ $(B)/gen/%_sql.h: sql/%.sql
 	{ od -An -v -tx1 $< | sed 's/ \([0-9a-f][0-9a-f]\)/0x\1,/g'; echo 0x00; } > $@.tmp && mv $@.tmp $@
 
 $(B)/hfdm-import: $(B)/gen/schema_sql.h
+$(B)/hfdm-sweep $(B)/tests/hfdm-sweep-double: $(B)/gen/rollover_sql.h
 
 $(B)/hfdm.so: $(EXT_OBJ) $(B)/libhfdm_model.a
 	$(CC) $(ALL_CFLAGS) -shared $(EXT_OBJ) $(B)/libhfdm_model.a -o $@ $(LIBS)
@@ -80,9 +81,9 @@ $(B)/hfdm-%: tools/hfdm-%.c $(TOOL_OBJ) $(B)/libhfdm_model.a
 # A tool built against a tests-only double of a model interface (tests/double/).
 $(B)/tests/hfdm-%: tests/double/hfdm-%.c $(TOOL_OBJ) $(wildcard tools/*.h) $(wildcard model/*.h)
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) -Itools $< $(TOOL_OBJ) -o $@ -lsqlite3 $(LIBS) -lpthread
+	$(CC) $(ALL_CFLAGS) -Itools -I$(B)/gen $< $(TOOL_OBJ) -o $@ -lsqlite3 $(LIBS) -lpthread
 
-$(B)/tests/%: tests/unit/%.c tests/unit/check.h $(B)/libhfdm_model.a
+$(B)/tests/%: tests/unit/%.c tests/unit/check.h tests/unit/fixture.h $(B)/libhfdm_model.a
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -Itests/unit $< $(B)/libhfdm_model.a -o $@ $(SUNDIALS) $(LIBS)
 
@@ -103,6 +104,17 @@ bench: all $(BENCHES)
 
 demo: deps all
 	examples/demo.sh $(B)
+
+# The shipped rollover boundary (lut/rollover_bo105.sql): the paper's grid of
+# lateral cyclic and pedal for the Bo105 at rest on its skids (it cannot taxi
+# on them), at three collectives below lift-off (hover trim is 40 %).
+BOUNDARY = --vehicle bo105 --taxi-speed 0 --coll 20,30,35 --cyc -150:150:41 \
+           --ped -150:150:41 --t-apply 2 --t-end 12
+boundary: all
+	@mkdir -p $(B)/boundary
+	rm -f $(B)/boundary/bo105.db
+	$(B)/hfdm-sweep --db $(B)/boundary/bo105.db $(BOUNDARY) --quiet
+	tools/export-boundary.sh $(B)/boundary/bo105.db hfdm-sweep $(BOUNDARY) > lut/rollover_bo105.sql
 
 deps:
 	.ci/deps

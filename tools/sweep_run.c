@@ -24,8 +24,11 @@
 
 #define DEG (3.14159265358979323846 / 180.0)
 
+/* A result, or (trim set) the trim positions of the point's collective. */
 typedef struct {
     long point;
+    int trim;
+    double trim_cyc, trim_ped;
     rollover_result r;
 } point_result;
 
@@ -79,10 +82,12 @@ static void fail_result(rollover_result *r, const char *fmt, const char *why)
         memcpy(r->message + sizeof r->message - 4, "...", 4);    /* cut, and says so */
 }
 
-/* One grid point on the worker's case, re-trimming when the collective changes. */
-static void run_point(sweep_shared *sh, rollover_case **c, int *case_k, char *trim_err,
-                      size_t trim_len, long point, rollover_result *r)
+/* One grid point on the worker's case, re-trimming when the collective
+** changes; 1 if it trimmed with success (trim positions in trim[]), else 0. */
+static int run_point(sweep_shared *sh, rollover_case **c, int *case_k, char *trim_err,
+                     size_t trim_len, long point, rollover_result *r, double trim[2])
 {
+    int trimmed = 0;
     const sweep_def *d = sh->d;
     int k, i, j;
     sweep_point(d, point, &k, &i, &j);
@@ -92,10 +97,14 @@ static void run_point(sweep_shared *sh, rollover_case **c, int *case_k, char *tr
         trim_err[0] = 0;
         *c = sh->m->case_new(sh->vehicle, &s, trim_err, trim_len);
         *case_k = k;
+        if (*c) {
+            sh->m->case_trim(*c, &trim[0], &trim[1]);
+            trimmed = 1;
+        }
     }
     if (!*c) {
         fail_result(r, "trim failed: %s", trim_err[0] ? trim_err : "no reason given");
-        return;
+        return trimmed;
     }
     memset(r, 0, sizeof *r);
     if (sh->m->run(*c, d->cyc.v[i], d->ped.v[j], r) != 0 || r->status != ROLLOVER_OK) {
@@ -105,12 +114,14 @@ static void run_point(sweep_shared *sh, rollover_case **c, int *case_k, char *tr
         sh->m->case_free(*c);      /* the next run starts from a fresh trim */
         *c = NULL;
         *case_k = -1;
-        return;
+        return trimmed;
     }
     if (r->cause == ROLLOVER_NONE) r->ttc = d->t_end - d->t_apply;
+    return trimmed;
 }
 
-static int push_result(sweep_shared *sh, long point, const rollover_result *r)
+static int push_result(sweep_shared *sh, long point, const rollover_result *r,
+                       const double *trim)
 {
     if (sh->q_len == sh->q_cap) {
         long cap = sh->q_cap ? 2 * sh->q_cap : 256;
@@ -119,9 +130,11 @@ static int push_result(sweep_shared *sh, long point, const rollover_result *r)
         sh->queue = q;
         sh->q_cap = cap;
     }
-    sh->queue[sh->q_len].point = point;
-    sh->queue[sh->q_len].r = *r;
-    sh->q_len++;
+    point_result *q = &sh->queue[sh->q_len++];
+    q->point = point;
+    q->trim = trim != NULL;
+    if (trim) q->trim_cyc = trim[0], q->trim_ped = trim[1];
+    else q->r = *r;
     return 0;
 }
 
@@ -136,9 +149,12 @@ static void *worker(void *arg)
         long point = sh->pending[sh->next++];
         pthread_mutex_unlock(&sh->mu);
         rollover_result r;
-        run_point(sh, &c, &case_k, trim_err, sizeof trim_err, point, &r);
+        double trim[2];
+        int trimmed = run_point(sh, &c, &case_k, trim_err, sizeof trim_err, point, &r, trim);
         pthread_mutex_lock(&sh->mu);
-        if (push_result(sh, point, &r)) sh->oom = sh->stop = 1;
+        /* the trim goes first, so it is written no later than its first result */
+        if ((trimmed && push_result(sh, point, NULL, trim)) || push_result(sh, point, &r, NULL))
+            sh->oom = sh->stop = 1;
         pthread_cond_signal(&sh->cv);
     }
     sh->running--;
@@ -151,7 +167,7 @@ static void *worker(void *arg)
 /* The writer's statements and counters. */
 typedef struct {
     sqlite3 *db;
-    sqlite3_stmt *insert, *update;
+    sqlite3_stmt *insert, *update, *trim;
     const sweep_def *d;
     const sweep_model *m;
     const sweep_options *o;
@@ -164,11 +180,26 @@ static int write_batch(sweep_writer *w, const point_result *q, long n, char *err
 {
     const sweep_def *d = w->d;
     int rc = sqlite3_exec(w->db, "BEGIN IMMEDIATE", NULL, NULL, NULL);
-    long added = 0;
+    if ((rc & 0xff) == SQLITE_BUSY) {     /* nothing written: the caller may retry */
+        sweep_db_error(w->db, rc, w->o->db_path, w->o->busy_ms, "write results", err, errlen);
+        return 1;
+    }
+    long added = 0, failed = 0, points = 0;
     for (long b = 0; rc == SQLITE_OK && b < n; b++) {
         const rollover_result *r = &q[b].r;
         int k, i, j, ok = r->status == ROLLOVER_OK;
         sweep_point(d, q[b].point, &k, &i, &j);
+        if (q[b].trim) {
+            sqlite3_bind_text(w->trim, 1, d->sweep, -1, SQLITE_STATIC);
+            sqlite3_bind_double(w->trim, 2, d->coll.v[k]);
+            sqlite3_bind_double(w->trim, 3, q[b].trim_cyc);
+            sqlite3_bind_double(w->trim, 4, q[b].trim_ped);
+            rc = sqlite3_step(w->trim);
+            rc = rc == SQLITE_DONE ? SQLITE_OK : rc;
+            sqlite3_reset(w->trim);
+            continue;
+        }
+        points++;
         sqlite3_stmt *st = w->insert;
         sqlite3_bind_text(st, 1, d->sweep, -1, SQLITE_STATIC);
         sqlite3_bind_text(st, 2, d->vehicle, -1, SQLITE_STATIC);
@@ -191,7 +222,7 @@ static int write_batch(sweep_writer *w, const point_result *q, long n, char *err
         rc = sqlite3_step(st);
         rc = rc == SQLITE_DONE ? SQLITE_OK : rc;
         added += sqlite3_changes(w->db);
-        w->failed += !ok;
+        failed += !ok;
         sqlite3_reset(st);
     }
     double t = now_s();
@@ -212,7 +243,8 @@ static int write_batch(sweep_writer *w, const point_result *q, long n, char *err
         sqlite3_exec(w->db, "ROLLBACK", NULL, NULL, NULL);
         return -1;
     }
-    w->written += n;
+    w->written += points;
+    w->failed += failed;
     w->last_commit = t;
     return 0;
 }
@@ -255,7 +287,8 @@ static int already_recorded(sqlite3 *db, const sweep_def *d, const sweep_options
 
 /* Open, check or record the definition, switch to WAL: the database is left as
 ** it was when anything here fails. */
-static int prepare_db(sqlite3 **db, const sweep_def *d, const sweep_options *o, char *err,
+static int prepare_db(sqlite3 **db, const sweep_model *m, const sweep_def *d,
+                      const sweep_options *o, char *err,
                       size_t errlen)
 {
     if (sweep_db_open(db, o->db_path, 0, o->busy_ms, err, errlen)) return -1;
@@ -269,7 +302,7 @@ static int prepare_db(sqlite3 **db, const sweep_def *d, const sweep_options *o, 
     sweep_def stored;
     char why[400] = "";
     int found = -1;
-    if (sweep_db_schema(*db, why, sizeof why) == 0)
+    if (sweep_db_schema(*db, m->schema_sql, why, sizeof why) == 0)
         found = sweep_def_load(*db, "main", d->sweep, &stored, why, sizeof why);
     if (found == 1) {
         if (sweep_def_compare(&stored, d, 0, o->db_path, "this run", why, sizeof why))
@@ -344,28 +377,46 @@ static long *missing_points(sqlite3 *db, const sweep_def *d, long *n_missing, lo
     return pending;
 }
 
-/* The writer's loop: until the workers are done and the queue is empty. */
+/* The writer's loop: until the workers are done and everything is written. A
+** write lock held by another connection past the busy timeout does not stop
+** the sweep: the results wait and the write is tried again (at the end, ten
+** more busy timeouts before giving up). */
 static int write_results(sweep_shared *sh, sweep_writer *w, long done0, long total,
                          char *err, size_t errlen)
 {
     const sweep_options *o = w->o;
     double start = now_s(), last_draw = 0;
-    point_result *batch = NULL;
-    long batch_cap = 0;
-    int rc = 0;
+    point_result *held = NULL;      /* taken from the queue, not yet committed */
+    long n_held = 0, held_cap = 0;
+    int rc = 0, busy = 0;
     pthread_mutex_lock(&sh->mu);
     for (;;) {
         int finished = sh->running == 0;
-        if (sh->q_len && (finished || sh->q_len >= o->batch
-                          || now_s() - w->last_commit >= o->commit_s)) {
-            point_result *q = sh->queue;
-            long n = sh->q_len, cap = sh->q_cap;
-            sh->queue = batch, sh->q_cap = batch_cap, sh->q_len = 0;
-            batch = q, batch_cap = cap;
+        long waiting = sh->q_len + n_held;
+        if (waiting && (finished || waiting >= o->batch
+                        || now_s() - w->last_commit >= o->commit_s)) {
+            if (n_held + sh->q_len > held_cap) {
+                long cap = 2 * (n_held + sh->q_len);
+                point_result *h = realloc(held, sizeof *h * (size_t)cap);
+                if (!h) { snprintf(err, errlen, "out of memory"); rc = -1; sh->stop = 1; break; }
+                held = h, held_cap = cap;
+            }
+            memcpy(held + n_held, sh->queue, sizeof *held * (size_t)sh->q_len);
+            n_held += sh->q_len;
+            sh->q_len = 0;
             pthread_mutex_unlock(&sh->mu);
-            rc = write_batch(w, batch, n, err, errlen);
+            rc = write_batch(w, held, n_held, err, errlen);
             pthread_mutex_lock(&sh->mu);
-            if (rc) { sh->stop = 1; break; }
+            if (rc == 0) {
+                n_held = 0;
+                busy = 0;
+            } else if (rc > 0 && !(finished && ++busy > 10)) {
+                rc = 0;                     /* locked by another writer: try again later */
+                w->last_commit = now_s();
+            } else {
+                sh->stop = 1;
+                break;
+            }
             continue;
         }
         if (finished) break;
@@ -381,9 +432,13 @@ static int write_results(sweep_shared *sh, sweep_writer *w, long done0, long tot
         if (interrupted && !sh->stop) sh->stop = 1;
     }
     pthread_mutex_unlock(&sh->mu);
-    free(batch);
-    if (o->progress && rc == 0)
+    free(held);
+    if (o->progress && rc == 0) {
         draw_progress(done0 + w->written, total, now_s() - start, w->written, 1);
+        if (w->failed)
+            fprintf(stderr, "hfdm-sweep: %ld points failed (status 'failed' in "
+                    "rollover_boundary)\n", w->failed);
+    }
     return rc;
 }
 
@@ -452,7 +507,7 @@ int sweep_run(const sweep_model *m, sweep_def *d, const sweep_options *o)
     memset(&sh, 0, sizeof sh);
     sh.m = m;
     sh.d = d;
-    sweep_writer w = {NULL, NULL, NULL, d, m, o, now_s(), 0, 0};
+    sweep_writer w = {NULL, NULL, NULL, NULL, d, m, o, now_s(), 0, 0};
     void *vehicle = m->vehicle_load(d->vehicle, err, sizeof err);
     if (!vehicle) {
         fprintf(stderr, "hfdm-sweep: %s\n", err);
@@ -465,7 +520,7 @@ int sweep_run(const sweep_model *m, sweep_def *d, const sweep_options *o)
     if (desc[0]) snprintf(d->model_version + used, sizeof d->model_version - used, "; %s", desc);
     long n_done = 0, *pending = NULL;
     int status = 1;
-    if (prepare_db(&w.db, d, o, err, sizeof err) == 0)
+    if (prepare_db(&w.db, m, d, o, err, sizeof err) == 0)
         pending = missing_points(w.db, d, &sh.n_pending, &n_done, err, sizeof err);
     sh.pending = pending;
     if (pending && sh.n_pending == 0) {
@@ -479,7 +534,10 @@ int sweep_run(const sweep_model *m, sweep_def *d, const sweep_options *o)
             || sqlite3_prepare_v2(w.db,
                 "UPDATE rollover_sweep SET points_done = points_done + ?1,"
                 " run_time_s = run_time_s + ?2, updated = ?3 WHERE sweep = ?4",
-                -1, &w.update, NULL) != SQLITE_OK)
+                -1, &w.update, NULL) != SQLITE_OK
+            || sqlite3_prepare_v2(w.db,
+                "INSERT INTO rollover_trim(sweep, coll, cyc, ped) VALUES (?1, ?2, ?3, ?4)"
+                " ON CONFLICT DO NOTHING", -1, &w.trim, NULL) != SQLITE_OK)
             snprintf(err, sizeof err, "%s: %s", o->db_path, sqlite3_errmsg(w.db));
         else
             status = compute(&sh, &w, n_done, err, sizeof err);
@@ -487,6 +545,7 @@ int sweep_run(const sweep_model *m, sweep_def *d, const sweep_options *o)
     if (status == 1 && err[0]) fprintf(stderr, "hfdm-sweep: %s\n", err);
     sqlite3_finalize(w.insert);
     sqlite3_finalize(w.update);
+    sqlite3_finalize(w.trim);
     free(sh.queue);
     free(pending);
     sqlite3_close(w.db);

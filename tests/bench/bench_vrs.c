@@ -2,15 +2,20 @@
 ** bench_vrs.c: what the VRS functions cost in a table scan, against what
 ** SQLite itself spends reading the same three columns.
 **
-**   build/bench/bench_vrs [EXTENSION]        (default build/hfdm.so)
+**   build/bench/bench_vrs [EXTENSION | BUILD_DIR]   (default build/hfdm.so)
 **
 ** Fills an in-memory table with 2 million (vx, vz, vh) samples spread like
 ** flight data (mostly forward flight, some hover, some descent near vortex
-** ring state), then runs each query below once per repetition, one after
-** the other, REPETITIONS times in this one process. Prints the median
+** ring state), twice: in random order (each row independent: the look-up
+** tables are hit at random) and in time order (flights at 8 Hz whose speeds
+** vary smoothly, as a recorder's samples are stored), then runs each query
+** below once per repetition, one after the other, REPETITIONS times in this
+** one process. Prints the median CPU
 ** nanoseconds per row and the median ratio to the baseline of the same
-** repetition, with the target beside it. It judges nothing: a benchmark
-** informs, the tests never assert a time.
+** repetition, with the target beside it. The same samples also go through
+** the model's functions directly (model/vrs.h, no SQL), in the same loop:
+** what the physics costs, next to what the SQL layer adds. It judges
+** nothing: a benchmark informs, the tests never assert a time.
 */
 #include <math.h>
 #include <sqlite3.h>
@@ -18,7 +23,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
+
+#include "vrs.h"
 
 #define N_ROWS 2000000
 #define REPETITIONS 11
@@ -74,6 +82,48 @@ static void sample(uint64_t *state, double *vx, double *vz, double *vh)
     }
 }
 
+/* The same kinds of sample in time order: segments of a minute at 8 Hz, each
+** of one kind (same fractions as sample()), around a mean drawn as sample()
+** draws a point, with first-order random variations (time constant 6 s). */
+#define SEGMENT 480
+static void series_sample(uint64_t *state, int i, double seg[3], double *vx, double *vz, double *vh)
+{
+    const double a = 0.98, b = 0.199;   /* b = sqrt(1 - a^2) */
+    if (i % SEGMENT == 0) {
+        sample(state, &seg[0], &seg[1], &seg[2]);
+        *vx = seg[0];
+        *vz = seg[1];
+    } else {
+        *vx = seg[0] + a * (*vx - seg[0]) + b * 1.5 * gaussian(state);
+        *vz = seg[1] + a * (*vz - seg[1]) + b * 0.8 * gaussian(state);
+    }
+    *vh = seg[2];
+}
+
+/* The model alone over non-dimensional samples: a sum, so nothing is optimized away. */
+static double sum_margin(const double *x, const double *z, int n)
+{
+    double s = 0;
+    for (int i = 0; i < n; i++) s += vrs_margin(x[i], z[i]);
+    return s;
+}
+
+static double sum_inflow(const double *x, const double *z, int n)
+{
+    double s = 0;
+    for (int i = 0; i < n; i++) s += vrs_inflow(x[i], z[i], 1.0, 1.0);
+    return s;
+}
+
+static const struct {
+    const char *label;
+    double (*run)(const double *x, const double *z, int n);
+} direct[] = {
+    {"vrs_margin(x, z)", sum_margin},
+    {"vrs_inflow(x, z, 1, 1)", sum_inflow},
+};
+#define N_DIRECT (sizeof direct / sizeof direct[0])
+
 static int fail(sqlite3 *db, const char *what)
 {
     fprintf(stderr, "bench_vrs: %s: %s\n", what, db ? sqlite3_errmsg(db) : "out of memory");
@@ -81,16 +131,21 @@ static int fail(sqlite3 *db, const char *what)
     return 1;
 }
 
-static int fill(sqlite3 *db)
+/* The table t, and the same samples divided by vh in x[], z[]. */
+static int fill(sqlite3 *db, int in_time_order, double *x, double *z)
 {
     sqlite3_stmt *insert;
     uint64_t state = 2005; /* the year of Johnson's report */
-    if (sqlite3_exec(db, "CREATE TABLE t(vx REAL, vz REAL, vh REAL); BEGIN", NULL, NULL, NULL) ||
+    double seg[3], vx = 0, vz = 0, vh;
+    if (sqlite3_exec(db, "DROP TABLE IF EXISTS t; CREATE TABLE t(vx REAL, vz REAL, vh REAL); BEGIN",
+                     NULL, NULL, NULL) ||
         sqlite3_prepare_v2(db, "INSERT INTO t VALUES (?, ?, ?)", -1, &insert, NULL))
         return 1;
     for (int i = 0; i < N_ROWS; i++) {
-        double vx, vz, vh;
-        sample(&state, &vx, &vz, &vh);
+        if (in_time_order) series_sample(&state, i, seg, &vx, &vz, &vh);
+        else sample(&state, &vx, &vz, &vh);
+        x[i] = fabs(vx) / vh;
+        z[i] = vz / vh;
         sqlite3_bind_double(insert, 1, vx);
         sqlite3_bind_double(insert, 2, vz);
         sqlite3_bind_double(insert, 3, vh);
@@ -104,10 +159,12 @@ static int fill(sqlite3 *db)
     return sqlite3_exec(db, "COMMIT", NULL, NULL, NULL);
 }
 
+/* The thread's CPU time: on a shared machine, steadier than the wall clock
+** (time spent waiting for a core is not counted). */
 static double now_ns(void)
 {
     struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
     return ts.tv_sec * 1e9 + ts.tv_nsec;
 }
 
@@ -134,24 +191,16 @@ static double median(double *v, int n)
     return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
 }
 
-int main(int argc, char **argv)
+/* Fills t in one order, times every query and the model alone, prints. */
+static int bench_layout(sqlite3 *db, int in_time_order, double *x, double *z)
 {
-    const char *extension = argc > 1 ? argv[1] : "build/hfdm.so";
-    sqlite3 *db = NULL;
     sqlite3_stmt *stmt[N_QUERIES] = {0};
     double ns[N_QUERIES][REPETITIONS], ratio[N_QUERIES][REPETITIONS];
     sqlite3_int64 count[N_QUERIES];
-    char *err = NULL;
+    double direct_ns[N_DIRECT][REPETITIONS], direct_ratio[N_DIRECT][REPETITIONS];
+    volatile double sink = 0;
 
-    if (sqlite3_open(":memory:", &db) != SQLITE_OK) return fail(db, "cannot open a database");
-    sqlite3_db_config(db, SQLITE_DBCONFIG_ENABLE_LOAD_EXTENSION, 1, NULL);
-    if (sqlite3_load_extension(db, extension, NULL, &err) != SQLITE_OK) {
-        fprintf(stderr, "bench_vrs: cannot load %s: %s\n", extension, err ? err : "?");
-        sqlite3_free(err);
-        sqlite3_close(db);
-        return 1;
-    }
-    if (fill(db)) return fail(db, "cannot fill the table");
+    if (fill(db, in_time_order, x, z)) return fail(db, "cannot fill the table");
     for (size_t q = 0; q < N_QUERIES; q++) {
         char *sql = sqlite3_mprintf("SELECT count(*) FROM t WHERE %s", queries[q].where);
         int rc = sql ? sqlite3_prepare_v2(db, sql, -1, &stmt[q], NULL) : SQLITE_NOMEM;
@@ -163,29 +212,72 @@ int main(int argc, char **argv)
     }
 
     for (size_t q = 0; q < N_QUERIES; q++) time_scan(stmt[q], &count[q]); /* warm-up */
-    for (int r = 0; r < REPETITIONS; r++)
+    for (int r = 0; r < REPETITIONS; r++) {
         for (size_t q = 0; q < N_QUERIES; q++) ns[q][r] = time_scan(stmt[q], &count[q]);
-    for (int r = 0; r < REPETITIONS; r++)
+        for (size_t d = 0; d < N_DIRECT; d++) {
+            double start = now_ns();
+            sink += direct[d].run(x, z, N_ROWS);
+            direct_ns[d][r] = (now_ns() - start) / N_ROWS;
+        }
+    }
+    for (int r = 0; r < REPETITIONS; r++) {
         for (size_t q = 0; q < N_QUERIES; q++) ratio[q][r] = ns[q][r] / ns[0][r];
+        for (size_t d = 0; d < N_DIRECT; d++) direct_ratio[d][r] = direct_ns[d][r] / ns[0][r];
+    }
 
-    printf("bench_vrs: %d rows of (vx, vz, vh), %d repetitions, medians; %s\n",
-           N_ROWS, REPETITIONS, sqlite3_libversion());
+    printf("bench_vrs: %d rows of (vx, vz, vh) %s, %d repetitions, medians; %s\n", N_ROWS,
+           in_time_order ? "in time order (flights at 8 Hz)" : "in random order", REPETITIONS,
+           sqlite3_libversion());
     printf("  %-36s %8s %7s %-12s %10s\n", "SELECT count(*) FROM t WHERE", "ns/row", "ratio",
            "target", "rows");
     for (size_t q = 0; q < N_QUERIES; q++) {
-        double t = median(ns[q], REPETITIONS), x = median(ratio[q], REPETITIONS);
+        double t = median(ns[q], REPETITIONS), m = median(ratio[q], REPETITIONS);
         char target[32] = "";
         if (queries[q].target > 0)
             snprintf(target, sizeof target, "%.1fx %s", queries[q].target,
-                     x <= queries[q].target ? "met" : "MISSED");
-        printf("  %-36s %8.1f %6.2fx %-12s %10lld\n", queries[q].label, t, x, target,
+                     round(m * 100) / 100 <= queries[q].target ? "met" : "MISSED");
+        printf("  %-36s %8.1f %6.2fx %-12s %10lld\n", queries[q].label, t, m, target,
                (long long)count[q]);
     }
     if (count[2] != count[3])
         printf("  note: vrs_margin < 0 and in_vrs = 1 disagree on %lld rows\n",
                (long long)llabs(count[2] - count[3]));
 
+    printf("  %-36s %8s %7s\n", "the model alone (no SQL), per call", "ns", "of base");
+    for (size_t d = 0; d < N_DIRECT; d++)
+        printf("  %-36s %8.1f %6.2fx\n", direct[d].label, median(direct_ns[d], REPETITIONS),
+               median(direct_ratio[d], REPETITIONS));
+    if (isnan(sink)) printf("  note: the model gave NaN for some samples\n");
     for (size_t q = 0; q < N_QUERIES; q++) sqlite3_finalize(stmt[q]);
-    sqlite3_close(db);
     return 0;
+}
+
+int main(int argc, char **argv)
+{
+    const char *arg = argc > 1 ? argv[1] : "build";
+    struct stat st;
+    int is_dir = stat(arg, &st) == 0 && S_ISDIR(st.st_mode);
+    char *extension = sqlite3_mprintf(is_dir ? "%s/hfdm.so" : "%s", arg);
+    sqlite3 *db = NULL;
+    double *x = malloc(N_ROWS * sizeof *x), *z = malloc(N_ROWS * sizeof *z);
+    char *err = NULL;
+    int rc = 1;
+
+    if (extension && x && z && sqlite3_open(":memory:", &db) == SQLITE_OK) {
+        sqlite3_db_config(db, SQLITE_DBCONFIG_ENABLE_LOAD_EXTENSION, 1, NULL);
+        if (sqlite3_load_extension(db, extension, NULL, &err) != SQLITE_OK) {
+            fprintf(stderr, "bench_vrs: cannot load %s: %s\n", extension, err ? err : "?");
+            sqlite3_free(err);
+            sqlite3_close(db);
+        } else {
+            rc = bench_layout(db, 0, x, z) || bench_layout(db, 1, x, z);
+            if (!rc) sqlite3_close(db);   /* fail() closes it otherwise */
+        }
+    } else {
+        fail(db, "cannot open a database");
+    }
+    sqlite3_free(extension);
+    free(x);
+    free(z);
+    return rc;
 }
