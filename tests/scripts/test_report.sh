@@ -53,7 +53,7 @@ n_vrs=$(sqlite3 -batch "$DB" "SELECT count(*) FROM event WHERE flight = 1 AND de
 sqlite3 -batch -bail "$DB" < sql/dashboard.sql
 ok $? "sql/dashboard.sql creates its views"
 for v in event_report flight_event_summary fleet_event_rate_level flight_summary fleet_event_rate \
-         sample_customary sample_phase flight_kml; do
+         sample_customary sample_phase flight_kml vrs_comparison; do
     got=$(/usr/bin/python3 -c "import sqlite3, sys; print(len(sqlite3.connect(sys.argv[1]).execute('SELECT * FROM $v').fetchall()))" "$DB" 2>&1)
     [[ "$got" =~ ^[1-9][0-9]*$ ]]; ok $? "view $v reads without the extension ($got rows)" "$got"
 done
