@@ -104,6 +104,7 @@ bench: all $(BENCHES)
 
 demo: deps all
 	examples/demo.sh $(B)
+	examples/fleet_demo.sh $(B)
 
 # The shipped rollover boundary (lut/rollover_bo105.sql): the paper's grid of
 # lateral cyclic and pedal for the Bo105 at rest on its skids (it cannot taxi

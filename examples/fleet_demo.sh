@@ -5,8 +5,11 @@
 #   1. creates the database (sql/schema.sql), the vehicles (sql/vehicles.sql),
 #      the standard event definitions (sql/events.sql) and the views for
 #      dashboards (sql/dashboard.sql);
-#   2. imports every shipped export, examples/data/*.csv (columns mapped by
-#      examples/maps/generic.map; all flown by the Bo105);
+#   2. loads the shipped rollover boundary of the Bo105 (lut/rollover_bo105.sql)
+#      and imports every shipped export: examples/data/*.csv (columns mapped
+#      by examples/maps/generic.map) and the flight model's simulated flights,
+#      examples/data/sim/*.csv (examples/maps/hfdm-sim.map: the paper's flight
+#      into VRS three times and its ground turns); all flown by the Bo105;
 #   3. detects the events (hfdm_detect() when the extension has it, else
 #      sql/detect-events.sql);
 #   4. prints a summary per flight and, side by side, the VRS encounters found
@@ -40,8 +43,10 @@ $sqlite3 -batch -bail "$db" < sql/dashboard.sql     # plain views for dashboards
 $sqlite3 -batch "$db" "SELECT count(*) || ' event definitions: ' || group_concat(name, ', ') FROM event_definition"
 
 echo
-echo "== 2. import"
+echo "== 2. rollover boundary and import"
+$sqlite3 -batch -bail "$db" < lut/rollover_bo105.sql
 "$B/hfdm-import" -m examples/maps/generic.map --vehicle Bo105 "$db" examples/data/*.csv
+"$B/hfdm-import" -m examples/maps/hfdm-sim.map --vehicle Bo105 "$db" examples/data/sim/*.csv
 
 echo
 echo "== 3. event detection"

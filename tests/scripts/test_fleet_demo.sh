@@ -15,7 +15,7 @@ out=$(examples/fleet_demo.sh "$B" 2>&1); rc=$?
 ok $rc "examples/fleet_demo.sh $B exits 0"
 [ $rc = 0 ] || { sed 's/^/#   /' <<<"$out"; exit 1; }
 
-n=$(ls examples/data/*.csv | wc -l)
+n=$(ls examples/data/*.csv examples/data/sim/*.csv | wc -l)
 got=$(sqlite3 -batch "$B/demo/fleet.db" "SELECT count(*) FROM flight")
 [ "$got" = "$n" ]; ok $? "every shipped flight is imported ($got of $n)"
 
@@ -35,4 +35,10 @@ ok $? "the rule alone flags one more stretch, outside the region (positive margi
 [ -s "$B/demo/report/index.html" ] && [ -s "$B/demo/report/1-vrs_flight.html" ] &&
     [ -s "$B/demo/report/1-vrs_flight.kml" ]
 ok $? "the report is written under $B/demo/report"
+# The flight model's simulated flights (examples/data/sim): the paper's three
+# VRS encounters and a rollover risk warning for the abrupt ground turn.
+vrs=$(sqlite3 -batch "$B/demo/fleet.db" "SELECT count(*) FROM event e JOIN flight f ON f.id = e.flight WHERE f.name = 'sim_vrs_flight' AND e.definition = 'vrs'")
+[ "$vrs" = 3 ]; ok $? "the simulated VRS flight has the paper's three encounters ($vrs)"
+ro=$(sqlite3 -batch "$B/demo/fleet.db" "SELECT max(level) FROM event e JOIN flight f ON f.id = e.flight WHERE f.name = 'sim_taxi_abrupt' AND e.definition = 'rollover_risk'")
+[ "$ro" = 2 ]; ok $? "the abrupt ground turn raises a rollover risk warning (level $ro)"
 exit 0
