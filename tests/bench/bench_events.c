@@ -269,8 +269,14 @@ int main(int argc, char **argv)
         else ext = argv[i];
     }
     if (hours < 1 || repeat < 1) {
-        fprintf(stderr, "usage: bench_events [EXTENSION] [--hours N] [--repeat R]\n");
+        fprintf(stderr, "usage: bench_events [EXTENSION | BUILD_DIR] [--hours N] [--repeat R]\n");
         return 2;
+    }
+    char so[1100];
+    struct stat st;
+    if (stat(ext, &st) == 0 && S_ISDIR(st.st_mode)) {   /* a build directory */
+        snprintf(so, sizeof so, "%s/hfdm.so", ext);
+        ext = so;
     }
     const char *build = getenv("HFDM_BUILD");
     char path[512];

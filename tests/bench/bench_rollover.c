@@ -20,6 +20,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <sys/resource.h>
 #include <time.h>
 #include <unistd.h>
@@ -226,14 +227,17 @@ static void sweep_bench(const char *build)
 
 int main(int argc, char **argv)
 {
-    /* tests/bench/run gives the extension's path and HFDM_BUILD */
-    const char *ext = argc > 1 ? argv[1] : "build/hfdm.so", *env = getenv("HFDM_BUILD");
-    char build[1024];
-    if (env) snprintf(build, sizeof build, "%s", env);
-    else {
-        snprintf(build, sizeof build, "%s", ext);
-        char *slash = strrchr(build, '/');
-        if (slash) *slash = 0; else snprintf(build, sizeof build, ".");
+    /* tests/bench/run gives the build directory (or the extension's path)
+    ** and HFDM_BUILD */
+    const char *arg = argc > 1 ? argv[1] : "build", *env = getenv("HFDM_BUILD");
+    char build[512], ext[600];
+    struct stat st;
+    if (stat(arg, &st) == 0 && S_ISDIR(st.st_mode)) {
+        snprintf(build, sizeof build, "%s", arg);
+        snprintf(ext, sizeof ext, "%s/hfdm.so", build);
+    } else {
+        snprintf(ext, sizeof ext, "%s", arg);
+        snprintf(build, sizeof build, "%s", env ? env : ".");
     }
     lookup_bench(ext);
     sweep_bench(build);
