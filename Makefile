@@ -51,7 +51,7 @@ $(B)/libhfdm_model.a: $(MODEL_OBJ)
 	ar rcs $@ $^
 
 # The VRS tables are generated from the direct model at build time.
-$(B)/gen_vrs_table: tools/gen_vrs_table.c $(B)/obj/model/vrs.o $(B)/obj/model/vrs_grid.o
+$(B)/gen_vrs_table: tools/gen_vrs_table.c $(B)/obj/model/vrs.o
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) $^ -o $@ $(LIBS)
 

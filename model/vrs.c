@@ -21,14 +21,7 @@
 ** z < 0 and z^2 > 8 x^2, g' has two positive zeros v1 < v2 (a local maximum
 ** and minimum of g); then the smallest root lies in (0, v1] if g(v1) >= 0 and
 ** the largest in [v2, inf) if g(v2) <= 0. Elsewhere g increases monotonically
-** and the root is unique. */
-
-static double quartic(double x, double z, double v, double *dg)
-{
-    double q = x * x + z * z;
-    *dg = v * (4 * v * v + 6 * z * v + 2 * q);
-    return v * v * (v * v + 2 * z * v + q) - 1;
-}
+** and the root is unique. (g itself, vrs_quartic(), is in vrs_pieces.h.) */
 
 /* The root of g in [lo, hi], where g increases from g(lo) <= 0 to g(hi) >= 0,
 ** by Newton steps from v0 (hi if v0 is not inside), falling back to bisection
@@ -37,7 +30,7 @@ static double monotone_root(double x, double z, double lo, double hi, double v0)
 {
     double v = (v0 > lo && v0 < hi) ? v0 : hi;
     for (int i = 0; i < 100; i++) {
-        double dg, g = quartic(x, z, v, &dg);
+        double dg, g = vrs_quartic(x, z, v, &dg);
         if (g == 0) return v;
         if (g > 0) hi = v; else lo = v;
         double next = (dg > 0) ? v - g / dg : 0.5 * (lo + hi);
@@ -48,18 +41,6 @@ static double monotone_root(double x, double z, double lo, double hi, double v0)
     return v;
 }
 
-double vrs_momentum_polish(double x, double z, double v)
-{
-    /* Quadratic convergence: once a step is below 1e-4 v, the error left
-    ** after it is of order 1e-8 v (below the tables' errors); from the
-    ** tabulated guess that is the first step. */
-    for (int i = 0; i < 4 && v > 0; i++) {
-        double dg, g = quartic(x, z, v, &dg), step = g / dg;
-        v -= step;
-        if (fabs(step) < 1e-4 * v) return v;
-    }
-    return NAN;
-}
 
 /* dv/dz on a root, by implicit differentiation of g(v, z) = 0. */
 static double momentum_slope(double x, double z, double v)
@@ -81,7 +62,7 @@ double vrs_momentum_root(double x, double z, int largest, double guess, double *
     double disc = z * z - 8 * x * x;
     if (z < 0 && disc > 0) {
         double v1 = (-3 * z - sqrt(disc)) / 4, v2 = (-3 * z + sqrt(disc)) / 4, d;
-        int right = largest ? quartic(x, z, v2, &d) <= 0 : quartic(x, z, v1, &d) < 0;
+        int right = largest ? vrs_quartic(x, z, v2, &d) <= 0 : vrs_quartic(x, z, v1, &d) < 0;
         if (right) {            /* g increases on [v2, 1 - z], where v2 <= -z */
             lo = v2;
             hi = 1 - z;

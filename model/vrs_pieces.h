@@ -6,6 +6,8 @@
 #ifndef HFDM_VRS_PIECES_H
 #define HFDM_VRS_PIECES_H
 
+#include <math.h>
+
 typedef struct {
     double zA, zB;       /* baseline: climb branch above zA, windmill below zB */
     double cubic[3];     /* baseline b z + c z^2 + d z^3 between zB and zA */
@@ -23,9 +25,29 @@ typedef struct {
 ** from guess when it is a positive number; dv/dz in *dvdz if not NULL. */
 double vrs_momentum_root(double x, double z, int largest, double guess, double *dvdz);
 
+/* g(v) = v^2 (x^2 + (z + v)^2) - 1, momentum theory as a quartic in v, and
+** its derivative in *dg. Inline: the fast paths call it once a row. */
+static inline double vrs_quartic(double x, double z, double v, double *dg)
+{
+    double q = x * x + z * z;
+    *dg = v * (4 * v * v + 6 * z * v + 2 * q);
+    return v * v * (v * v + 2 * z * v + q) - 1;
+}
+
 /* Newton steps on momentum theory from a close guess v; NAN if they do not
-** converge at once (the caller then brackets the root it wants). */
-double vrs_momentum_polish(double x, double z, double v);
+** converge at once (the caller then brackets the root it wants). Quadratic
+** convergence: once a step is below 1e-4 v, the error left after it is of
+** order 1e-8 v (below the tables' errors); from the tabulated guess that is
+** the first step. */
+static inline double vrs_momentum_polish(double x, double z, double v)
+{
+    for (int i = 0; i < 4 && v > 0; i++) {
+        double dg, g = vrs_quartic(x, z, v, &dg), step = g / dg;
+        v -= step;
+        if (fabs(step) < 1e-4 * v) return v;
+    }
+    return NAN;
+}
 
 void vrs_pieces_at(double x, vrs_pieces *p);
 double vrs_pieces_baseline(const vrs_pieces *p, double x, double z, double guess, double *slope);
