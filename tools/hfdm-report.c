@@ -640,7 +640,7 @@ static void td_peak(FILE *f, const event *e)
 static void events_table(FILE *f, const event *e, int n)
 {
     if (n == 0) {
-        fputs("<p class=\"events-none\">No events (detect them first: see docs-report.md).</p>\n", f);
+        fputs("<p class=\"events-none\">No events (detect them first: SELECT hfdm_detect(), see README.md).</p>\n", f);
         return;
     }
     fputs("<table class=\"events\"><thead><tr><th>definition</th><th>description</th>"
