@@ -24,11 +24,11 @@
 ** and the root is unique. (g itself, vrs_quartic(), is in vrs_pieces.h.) */
 
 /* The root of g in [lo, hi], where g increases from g(lo) <= 0 to g(hi) >= 0,
-** by Newton steps from v0 (hi if v0 is not inside), falling back to bisection
-** when a step leaves the bracket. */
-static double monotone_root(double x, double z, double lo, double hi, double v0)
+** by Newton steps from hi, falling back to bisection when a step leaves the
+** bracket. (Close guesses go to vrs_momentum_polish() instead.) */
+static double monotone_root(double x, double z, double lo, double hi)
 {
-    double v = (v0 > lo && v0 < hi) ? v0 : hi;
+    double v = hi;
     for (int i = 0; i < 100; i++) {
         double dg, g = vrs_quartic(x, z, v, &dg);
         if (g == 0) return v;
@@ -56,7 +56,7 @@ static double upper_bound(double x, double z)
     return (x > 0 && 1 / x < b) ? 1 / x : b;
 }
 
-double vrs_momentum_root(double x, double z, int largest, double guess, double *dvdz)
+double vrs_momentum_root(double x, double z, int largest, double *dvdz)
 {
     double lo = 0, hi = upper_bound(x, z);
     double disc = z * z - 8 * x * x;
@@ -70,19 +70,19 @@ double vrs_momentum_root(double x, double z, int largest, double guess, double *
             hi = v1;
         }
     }
-    double v = monotone_root(x, z, lo, hi, guess);
+    double v = monotone_root(x, z, lo, hi);
     if (dvdz) *dvdz = momentum_slope(x, z, v);
     return v;
 }
 
 double vrs_momentum_climb(double x, double z, double *dvdz)
 {
-    return vrs_momentum_root(fabs(x), z, 1, 0, dvdz);
+    return vrs_momentum_root(fabs(x), z, 1, dvdz);
 }
 
 double vrs_momentum_windmill(double x, double z, double *dvdz)
 {
-    return vrs_momentum_root(fabs(x), z, 0, 0, dvdz);
+    return vrs_momentum_root(fabs(x), z, 0, dvdz);
 }
 
 /* ---- The pieces at one edgewise speed -------------------------------------
@@ -139,14 +139,12 @@ double vrs_exit(double x)
     return 0.5 * (VRS_ZN + VRS_ZX) - 0.5 * (VRS_ZN - VRS_ZX) * t * sqrt(t);
 }
 
-/* Baseline and its slope at (x, z), given the pieces at x; guess (if > 0)
-** starts the root search of the climb branch. */
-double vrs_pieces_baseline(const vrs_pieces *p, double x, double z, double guess,
-                           double *slope)
+/* Baseline and its slope at (x, z), given the pieces at x. */
+double vrs_pieces_baseline(const vrs_pieces *p, double x, double z, double *slope)
 {
-    if (z >= p->zA) return vrs_momentum_root(x, z, 1, guess, slope);
+    if (z >= p->zA) return vrs_momentum_root(x, z, 1, slope);
     if (z >= p->zB) return poly3(p->cubic, z, slope);
-    return vrs_momentum_root(x, z, 0, 0, slope);
+    return vrs_momentum_root(x, z, 0, slope);
 }
 
 /* The cubic Hermite polynomial through (z0, f0, s0) and (z1, f1, s1), at z. */
@@ -197,9 +195,9 @@ void vrs_pieces_at(double x, vrs_pieces *p)
     p->zE = VRS_ZE + (p->zX - VRS_ZX);
     p->dN = (VRS_INFLOW_N - (VRS_ZN + axial_climb(VRS_ZN))) * g;
     p->dX = (VRS_INFLOW_X - (VRS_ZX + axial_climb(VRS_ZX))) * g;
-    vrs_pieces_baseline(p, x, p->zN, 0, &sb);
+    vrs_pieces_baseline(p, x, p->zN, &sb);
     p->sN = -(1 + sb);
-    vrs_pieces_baseline(p, x, p->zX, 0, &sb);
+    vrs_pieces_baseline(p, x, p->zX, &sb);
     p->sX = -(1 + sb);
     cubic_no_constant(p->zX, p->dX, p->sX, p->zE, 0, p->tail);
 }
@@ -210,7 +208,7 @@ double vrs_baseline_direct(double x, double z)
 {
     vrs_pieces p;
     vrs_pieces_at(x, &p);
-    return vrs_pieces_baseline(&p, fabs(x), z, 0, NULL);
+    return vrs_pieces_baseline(&p, fabs(x), z, NULL);
 }
 
 double vrs_increment_direct(double x, double z)
@@ -225,7 +223,7 @@ double vrs_inflow_direct(double x, double z, double kappa, double f)
     vrs_pieces p;
     x = fabs(x);
     vrs_pieces_at(x, &p);
-    return kappa * (vrs_pieces_baseline(&p, x, z, 0, NULL) + f * vrs_pieces_increment(&p, z));
+    return kappa * (vrs_pieces_baseline(&p, x, z, NULL) + f * vrs_pieces_increment(&p, z));
 }
 
 int vrs_inside(double x, double z)

@@ -36,7 +36,7 @@ static double climb_root(double x, double z)
         double v = vrs_momentum_polish(x, z, vrs_grid_eval(&root_grid, x, z));
         if (v > 0) return v;
     }
-    return vrs_momentum_root(x, z, 1, 0, NULL);
+    return vrs_momentum_root(x, z, 1, NULL);
 }
 
 static void pieces_lerp(double x, vrs_pieces *p)
@@ -71,7 +71,7 @@ double vrs_inflow(double x, double z, double kappa, double f)
     if (x >= VRS_PIECES_XMAX) return vrs_inflow_direct(x, z, kappa, f);
     vrs_pieces p;
     pieces_lerp(x, &p);
-    double base = z >= p.zA ? climb_root(x, z) : vrs_pieces_baseline(&p, x, z, 0, NULL);
+    double base = z >= p.zA ? climb_root(x, z) : vrs_pieces_baseline(&p, x, z, NULL);
     return kappa * (base + f * vrs_pieces_increment(&p, z));
 }
 

@@ -21,9 +21,9 @@ typedef struct {
 /* Number of doubles in a vrs_pieces when tabulated (all but has_band). */
 #define VRS_PIECES_N 15
 
-/* A root of momentum theory (the largest, or the smallest), by Newton steps
-** from guess when it is a positive number; dv/dz in *dvdz if not NULL. */
-double vrs_momentum_root(double x, double z, int largest, double guess, double *dvdz);
+/* A root of momentum theory (the largest, or the smallest), bracketed and
+** refined by safeguarded Newton steps; dv/dz in *dvdz if not NULL. */
+double vrs_momentum_root(double x, double z, int largest, double *dvdz);
 
 /* g(v) = v^2 (x^2 + (z + v)^2) - 1, momentum theory as a quartic in v, and
 ** its derivative in *dg. Inline: the fast paths call it once a row. */
@@ -50,7 +50,7 @@ static inline double vrs_momentum_polish(double x, double z, double v)
 }
 
 void vrs_pieces_at(double x, vrs_pieces *p);
-double vrs_pieces_baseline(const vrs_pieces *p, double x, double z, double guess, double *slope);
+double vrs_pieces_baseline(const vrs_pieces *p, double x, double z, double *slope);
 double vrs_pieces_increment(const vrs_pieces *p, double z);
 
 #endif

@@ -42,10 +42,10 @@ static void test_momentum(void)
     for (double x = 0; x <= 3; x += 0.1)
         for (double z = -4; z <= 2; z += 0.1)
             for (int largest = 0; largest < 2; largest++) {
-                double s, v = vrs_momentum_root(x, z, largest, 0, &s);
+                double s, v = vrs_momentum_root(x, z, largest, &s);
                 double r = v * v * (x * x + (z + v) * (z + v)) - 1;
-                double h = 1e-6, vp = vrs_momentum_root(x, z + h, largest, 0, NULL);
-                double vm = vrs_momentum_root(x, z - h, largest, 0, NULL);
+                double h = 1e-6, vp = vrs_momentum_root(x, z + h, largest, NULL);
+                double vm = vrs_momentum_root(x, z - h, largest, NULL);
                 worst = fmax(worst, fabs(r));
                 if (fabs(vp - vm) < 1e-3) worst_slope = fmax(worst_slope, fabs((vp - vm) / (2 * h) - s));
             }
