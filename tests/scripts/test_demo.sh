@@ -12,11 +12,8 @@ cd "$(dirname "$0")/../.." || exit 2
 B=${HFDM_BUILD:-build}
 csv=examples/vrs_descent.csv
 
-# The sanitizer build (a build directory named .../san, as tests/run has it)
-# loads only into a shell with the sanitizer runtime preloaded.
-case "$B" in
-    */san) export HFDM_SQLITE3="env LD_PRELOAD=$(gcc -print-file-name=libasan.so):$(gcc -print-file-name=libubsan.so) sqlite3" ;;
-esac
+# The sanitizer build loads only into a shell with the sanitizer runtime
+# preloaded: tests/run exports that command as HFDM_SQLITE3, which demo.sh uses.
 
 ok() { if [ "$1" = 0 ]; then echo "ok - $2"; else echo "not ok - $2"; fi; }
 

@@ -11,10 +11,8 @@
 set -u
 cd "$(dirname "$0")/../.." || exit 2
 B=${HFDM_BUILD:-build}
-sqlite=(sqlite3 -batch)
-if [ "${HFDM_SAN:-}" = 1 ]; then
-    sqlite=(env "LD_PRELOAD=$(gcc -print-file-name=libasan.so):$(gcc -print-file-name=libubsan.so)" sqlite3 -batch)
-fi
+read -ra sqlite <<<"${HFDM_SQLITE3:-sqlite3}"   # tests/run's shell command
+sqlite+=(-batch)
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 DB=$T/f.db

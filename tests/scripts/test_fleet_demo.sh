@@ -6,9 +6,8 @@
 set -u
 cd "$(dirname "$0")/../.." || exit 2
 B=${HFDM_BUILD:-build}
-if [ "${HFDM_SAN:-}" = 1 ]; then
-    export HFDM_SQLITE3="env LD_PRELOAD=$(gcc -print-file-name=libasan.so):$(gcc -print-file-name=libubsan.so) sqlite3"
-fi
+# tests/run exports HFDM_SQLITE3 (with the sanitizer runtime for the san
+# build); fleet_demo.sh uses it.
 ok() { if [ "$1" = 0 ]; then echo "ok - $2"; else echo "not ok - $2"; fi; }
 
 out=$(examples/fleet_demo.sh "$B" 2>&1); rc=$?

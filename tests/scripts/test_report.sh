@@ -16,10 +16,7 @@ CSV=examples/data/vrs_flight.csv
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
 DB=$TMP/flights.db
-sqlite3=(sqlite3)
-if [ "${HFDM_SAN:-}" = 1 ]; then
-    sqlite3=(env "LD_PRELOAD=$(gcc -print-file-name=libasan.so):$(gcc -print-file-name=libubsan.so)" sqlite3)
-fi
+read -ra sqlite3 <<<"${HFDM_SQLITE3:-sqlite3}"   # tests/run's shell command
 
 ok() { if [ "$1" = 0 ]; then echo "ok - $2"; else echo "not ok - $2"; shift 2; for l in "$@"; do echo "#   $l"; done; fi; }
 

@@ -7,8 +7,7 @@
 set -u
 cd "$(dirname "$0")/../.." || exit 2
 B=${HFDM_BUILD:-build}
-sqlite=sqlite3
-[ "${HFDM_SAN:-}" = 1 ] && sqlite="env LD_PRELOAD=$(gcc -print-file-name=libasan.so):$(gcc -print-file-name=libubsan.so) sqlite3"
+sqlite=${HFDM_SQLITE3:-sqlite3}   # tests/run's shell command (sanitizer runtime in san)
 db=$(mktemp -d)/map.db
 trap 'rm -rf "$(dirname "$db")"' EXIT
 
