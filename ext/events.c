@@ -90,10 +90,13 @@ static char *column_copy(sqlite3_stmt *st, int c)
     return s ? sqlite3_mprintf("%s", s) : NULL;
 }
 
+/* A column as a number, NAN for NULL and text. Through sqlite3_value: each
+** sqlite3_column_* call takes the connection's mutex, and this is per row. */
 static double column_number(sqlite3_stmt *st, int c)
 {
-    int type = sqlite3_column_type(st, c);
-    return type == SQLITE_INTEGER || type == SQLITE_FLOAT ? sqlite3_column_double(st, c) : NAN;
+    sqlite3_value *v = sqlite3_column_value(st, c);
+    int type = sqlite3_value_type(v);
+    return type == SQLITE_INTEGER || type == SQLITE_FLOAT ? sqlite3_value_double(v) : NAN;
 }
 
 static int blank(const char *s)
@@ -192,16 +195,34 @@ static char *definition_column(sqlite3 *db, const definition *def)
     return sqlite3_str_finish(s);
 }
 
+/* The loosest caution threshold of the definitions reading value column k,
+** per direction: a sample can hold for one of them only if the value is at
+** or beyond it. */
+typedef struct {
+    double at_least, at_most;   /* NAN: no definition in that direction */
+} value_bound;
+
+static void bound_widen(value_bound *b, const run_rule *rule)
+{
+    double c = rule->threshold[0];
+    if (rule->direction == RUN_PEAK_MAX) b->at_least = isnan(b->at_least) ? c : fmin(b->at_least, c);
+    else b->at_most = isnan(b->at_most) ? c : fmax(b->at_most, c);
+}
+
 /* The one statement of a flight: t, lat, lon, then one column per distinct
 ** definition column (two definitions with the same phase, condition and
 ** quantity share one, computed once); value_of[c] is the value index of the
-** c-th applicable definition cols[c]. */
+** c-th applicable definition cols[c]. Only samples where some definition
+** can hold are returned (WHERE value >= its loosest caution OR ...): a sample
+** that holds for none changes no run (runs.h), and most samples are such,
+** so they cost the expressions but not the row. */
 static char *pass_sql(const detector *d, const int *cols, int n_cols, int *value_of,
                       int *n_values)
 {
     sqlite3_str *s = sqlite3_str_new(d->db);
     char **text = sqlite3_malloc64(sizeof *text * (sqlite3_uint64)(n_cols ? n_cols : 1));
-    int n = 0, ok = text != NULL;
+    value_bound *bound = sqlite3_malloc64(sizeof *bound * (sqlite3_uint64)(n_cols ? n_cols : 1));
+    int n = 0, ok = text != NULL && bound != NULL;
     sqlite3_str_appendall(s, "SELECT t, lat, lon");
     for (int c = 0; ok && c < n_cols; c++) {
         char *col = definition_column(d->db, &d->defs[cols[c]]);
@@ -209,16 +230,25 @@ static char *pass_sql(const detector *d, const int *cols, int n_cols, int *value
         int k = 0;
         while (k < n && strcmp(text[k], col) != 0) k++;
         if (k == n) {
-            text[n++] = col;
+            text[n] = col;
+            bound[n].at_least = bound[n].at_most = NAN;
+            n++;
             sqlite3_str_appendf(s, ",\n%s", col);
         } else {
             sqlite3_free(col);
         }
+        bound_widen(&bound[k], &d->defs[cols[c]].rule);
         value_of[c] = k;
     }
-    sqlite3_str_appendall(s, "\nFROM main.sample_derived WHERE flight = ?1 ORDER BY t");
+    sqlite3_str_appendall(s, "\nFROM main.sample_derived WHERE flight = ?1 AND (0");
+    for (int k = 0; ok && k < n; k++) {
+        if (!isnan(bound[k].at_least)) sqlite3_str_appendf(s, "\nOR %s >= %!.17g", text[k], bound[k].at_least);
+        if (!isnan(bound[k].at_most)) sqlite3_str_appendf(s, "\nOR %s <= %!.17g", text[k], bound[k].at_most);
+    }
+    sqlite3_str_appendall(s, ") ORDER BY t");
     for (int k = 0; k < n; k++) sqlite3_free(text[k]);
     sqlite3_free(text);
+    sqlite3_free(bound);
     *n_values = n;
     char *sql = sqlite3_str_finish(s);
     if (!ok) {

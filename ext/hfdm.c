@@ -56,6 +56,7 @@ int sqlite3_hfdm_init(sqlite3 *db, char **pzErrMsg, const sqlite3_api_routines *
         hfdm_register_units,
         hfdm_register_rollover,
         hfdm_register_events,
+        hfdm_register_sample_derived,
     };
     const int n_parts = (int)(sizeof parts / sizeof parts[0]);
     SQLITE_EXTENSION_INIT2(pApi);

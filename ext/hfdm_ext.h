@@ -34,5 +34,6 @@ int hfdm_register_vrs(sqlite3 *db);
 int hfdm_register_units(sqlite3 *db);
 int hfdm_register_rollover(sqlite3 *db);
 int hfdm_register_events(sqlite3 *db);
+int hfdm_register_sample_derived(sqlite3 *db);
 
 #endif

@@ -24,9 +24,9 @@
 -- 1 = 100 %), except latitude and longitude in degrees (WGS 84), which is
 -- what every map and KML reader expects. NULL is a masked or missing value.
 --
--- Views marked [ext] call functions of the hfdm extension (isa_density,
--- hover_induced_velocity, vrs_margin, in_vrs): they can be created without
--- it but only read with it loaded. The other views are plain SQL.
+-- Views marked [ext] read the extension's virtual table hfdm_sample_derived:
+-- they can be created without it but only read with it loaded. The other
+-- views are plain SQL.
 --
 -- The rebuild of event_definition and event keeps every row and id, but not
 -- triggers or indexes someone else added to those two tables.
@@ -166,7 +166,7 @@ CREATE TABLE IF NOT EXISTS sample (
 -- (highest for 'max', lowest for 'min'; the first on a tie), and its level
 -- the highest threshold the peak reaches: 1 caution, 2 warning, 3 critical
 -- (a NULL threshold is not used). Conditions and quantities are SQL
--- expressions over the columns of view sample_derived (every sample column,
+-- expressions over the columns of sample_derived (every sample column,
 -- height, on_ground, phase, vehicle, rho, mass, vx, vz, vh, vrs_margin,
 -- vrs_margin_norm, in_vrs, ...), in SI units; hfdm_detect() runs them.
 -- A database without them gets the columns both versions share, so that
@@ -374,6 +374,8 @@ FROM sample;
 --   hover     airborne below 300 ft AGL, ground speed below 10 kt
 --   airborne  anything else in the air
 -- NULL when neither weight on skids nor a height is known.
+-- The same phase as sample_derived's (model/derived.c), for readers without
+-- the extension; tests/sql/schema.sql checks that the two agree.
 -- The views below are written as nested subqueries over one scan of sample,
 -- which SQLite flattens: a query pays only for the columns it reads.
 CREATE VIEW sample_phase AS
@@ -392,49 +394,26 @@ FROM (SELECT *,
       FROM (SELECT *, coalesce(height_agl, pressure_altitude - ground_elevation) AS height
             FROM sample));
 
--- [ext] Everything per sample: the recorded values, height and phase
--- (sample_phase), air data, the rotor's hover induced velocity and the VRS
--- margin.
---   rho   isa_density(pressure altitude, OAT); the ISA temperature when OAT is masked
+-- [ext] Everything per sample: the recorded values, then height, on_ground,
+-- phase, vehicle, rotor_radius, rho, mass, mass_source, vx, vx_source, vz,
+-- vh, vrs_margin, vrs_margin_norm, in_vrs (README "Schema"; model/derived.h):
+--   rho   ISA density at the pressure altitude and OAT (ISA temperature when
+--         OAT is masked)
 --   mass  recorded gross mass; else the flight's take-off mass, interpolated in
 --         time to the landing mass when both are known; else (NGAFID) a quarter
 --         of the way from empty to maximum gross mass. mass_source says which.
 --   vx    air-relative horizontal speed: TAS; else IAS * sqrt(rho0 / rho)
 --         (IAS taken as EAS); else ground speed (no wind known). vx_source says which.
 --   vz    vertical speed (positive up), as air-relative (no vertical wind)
---   vh    hover_induced_velocity(thrust = mass g0, rho, rotor radius)
---   vrs_margin       vrs_margin(vx, vz, vh): m/s, negative inside Johnson's region
---   vrs_margin_norm  vrs_margin_norm(vx, vz, vh): the same in units of vh (one
---                    evaluation of vh, which a division would repeat)
---   in_vrs           in_vrs(vx, vz, vh)
-CREATE VIEW sample_derived AS
-SELECT *,
-       vrs_margin(vx, vz, vh) AS vrs_margin,
-       vrs_margin_norm(vx, vz, vh) AS vrs_margin_norm,
-       in_vrs(vx, vz, vh) AS in_vrs
-FROM (SELECT *,
-             coalesce(tas, ias * sqrt(1.225 / rho), ground_speed) AS vx,
-             CASE WHEN tas IS NOT NULL THEN 'tas'
-                  WHEN ias IS NOT NULL AND rho IS NOT NULL THEN 'ias'
-                  WHEN ground_speed IS NOT NULL THEN 'ground_speed' END AS vx_source,
-             vertical_speed AS vz,
-             hover_induced_velocity(mass * 9.80665, rho, rotor_radius) AS vh
-      FROM (SELECT p.*, f.vehicle, v.rotor_radius,
-                   CASE WHEN p.oat IS NULL THEN isa_density(p.pressure_altitude)
-                        ELSE isa_density(p.pressure_altitude, p.oat - 273.15) END AS rho,
-                   coalesce(p.gross_mass,
-                            CASE WHEN f.landing_mass IS NOT NULL AND f.t_last > f.t_first
-                                 THEN f.takeoff_mass + (f.landing_mass - f.takeoff_mass)
-                                      * (p.t - f.t_first) / (f.t_last - f.t_first)
-                                 ELSE f.takeoff_mass END,
-                            v.empty_mass + 0.25 * (v.max_gross_mass - v.empty_mass)) AS mass,
-                   CASE WHEN p.gross_mass IS NOT NULL THEN 'recorded'
-                        WHEN f.takeoff_mass IS NOT NULL THEN 'flight'
-                        WHEN v.empty_mass IS NOT NULL AND v.max_gross_mass IS NOT NULL THEN 'assumed'
-                   END AS mass_source
-            FROM sample_phase p
-            JOIN flight f ON f.id = p.flight
-            LEFT JOIN vehicle v ON v.vehicle = f.vehicle));
+--   vh    hover induced velocity of the rotor at weight mass g0 and density rho
+--   vrs_margin       m/s, negative inside Johnson's region; vrs_margin_norm the
+--                    same in units of vh; in_vrs 1 inside, else 0
+-- The rows come from the extension's virtual table hfdm_sample_derived
+-- (ext/sample_derived.c), which computes each derived value once per row
+-- (a view of expressions is evaluated anew at every reference). This view
+-- only gives it its name here; SQLite flattens it, so a query on it passes
+-- its constraints on flight and t to the table.
+CREATE VIEW sample_derived AS SELECT * FROM hfdm_sample_derived;
 
 -- [ext] The air data of sample_derived alone.
 CREATE VIEW sample_air AS

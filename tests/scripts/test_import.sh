@@ -94,7 +94,7 @@ same "plain views need no extension" \
      "$(q "SELECT group_concat(phase, ' ') FROM (SELECT phase FROM sample_phase ORDER BY t)")|$(q "SELECT samples, duration, round(max_height_agl, 4) FROM flight_summary")" \
      "ground ground hover hover hover airborne airborne airborne airborne airborne|10|9.0|54.5592"
 same "extension views need the extension" "$(q "SELECT vh FROM sample_air" 2>&1)" \
-     "Error: in prepare, no such function: isa_density"
+     "Error: in prepare, no such table: main.hfdm_sample_derived"
 
 same "event definitions: thresholds out of order refused" \
      "$(q "INSERT INTO event_definition (name, quantity, caution, warning) VALUES ('x', 'ias', 2, 1)" 2>&1)" \

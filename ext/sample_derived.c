@@ -1,0 +1,531 @@
+#include <sqlite3ext.h>
+SQLITE_EXTENSION_INIT3
+/*
+** sample_derived.c: the virtual table hfdm_sample_derived, every sample with
+** what it implies (model/derived.h), a thin layer over table sample.
+**
+**   SELECT phase, vx, vz, vh, vrs_margin_norm FROM sample_derived
+**   WHERE flight = 3 ORDER BY t;
+**
+** (sql/schema.sql's view sample_derived is SELECT * over it, so that the
+** script can drop and create it like its other views.)
+**
+** Columns: those of table sample (sql/schema.sql), then height, on_ground,
+** phase, vehicle, rotor_radius, rho, mass, mass_source, vx, vx_source, vz,
+** vh, vrs_margin, vrs_margin_norm, in_vrs. Rows: the samples whose flight is
+** in table flight, in (flight, t) order. Eponymous only: it is there in
+** every connection that loads the extension.
+**
+** Why a virtual table and not a view: a view's derived columns are
+** expressions, and SQLite evaluates an expression anew at each reference
+** (the density five times for one margin), joins flight and vehicle at every
+** row, and reads every column in the VDBE. Here a row reads only the sample
+** columns the statement uses (colUsed) and what those need, computes each
+** derived group at most once, and looks up the flight once per flight.
+**
+** Constraints used: flight = (IN becomes one scan a value), t =, >, >=, <,
+** <=; ORDER BY flight, t (or t under flight =) is consumed.
+**
+** SQLITE_VTAB_INNOCUOUS: it reads tables sample, flight and vehicle of main,
+** which any view can read, and writes nothing, so a view or trigger using it
+** can do nothing that plain SQL in that view could not. The view
+** sample_derived and hfdm_detect() over it therefore work with
+** trusted_schema off, as the view of expressions it replaces did.
+*/
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "derived.h"
+#include "hfdm_ext.h"
+
+/* The columns of table sample, in its order, then the derived ones. */
+#define SAMPLE_COLUMNS(X) X(flight, INTEGER) X(t, REAL) X(lat, REAL) X(lon, REAL) \
+    X(pressure_altitude, REAL) X(height_agl, REAL) X(ground_elevation, REAL) X(ias, REAL) \
+    X(tas, REAL) X(ground_speed, REAL) X(vertical_speed, REAL) X(pitch, REAL) X(roll, REAL) \
+    X(heading, REAL) X(p, REAL) X(q, REAL) X(r, REAL) X(nz, REAL) X(collective, REAL) \
+    X(cyclic_lon, REAL) X(cyclic_lat, REAL) X(pedal, REAL) X(rotor_speed, REAL) \
+    X(torque, REAL) X(oat, REAL) X(gross_mass, REAL) X(weight_on_skids, INTEGER)
+#define DERIVED_COLUMNS(X) X(height, REAL) X(on_ground, INTEGER) X(phase, TEXT) \
+    X(vehicle, TEXT) X(rotor_radius, REAL) X(rho, REAL) X(mass, REAL) X(mass_source, TEXT) \
+    X(vx, REAL) X(vx_source, TEXT) X(vz, REAL) X(vh, REAL) X(vrs_margin, REAL) \
+    X(vrs_margin_norm, REAL) X(in_vrs, INTEGER)
+
+#define AS_ENUM(name, type) COL_##name,
+enum { SAMPLE_COLUMNS(AS_ENUM) DERIVED_COLUMNS(AS_ENUM) N_COLUMNS };
+#undef AS_ENUM
+#define N_SAMPLE COL_height
+_Static_assert(N_COLUMNS < 64, "colUsed has a bit for each column below 64");
+
+#define AS_NAME(name, type) #name,
+static const char *const column_names[N_COLUMNS] = {SAMPLE_COLUMNS(AS_NAME) DERIVED_COLUMNS(AS_NAME)};
+#undef AS_NAME
+#define AS_TYPE(name, type) #type,
+static const char *const column_types[N_COLUMNS] = {SAMPLE_COLUMNS(AS_TYPE) DERIVED_COLUMNS(AS_TYPE)};
+#undef AS_TYPE
+
+#define BIT(c) ((sqlite3_uint64)1 << (c))
+
+/* The sample columns each derived column is computed from. */
+static sqlite3_uint64 inputs_of(int col)
+{
+    const sqlite3_uint64 height = BIT(COL_height_agl) | BIT(COL_pressure_altitude)
+                                  | BIT(COL_ground_elevation);
+    const sqlite3_uint64 phase = height | BIT(COL_weight_on_skids) | BIT(COL_ground_speed);
+    const sqlite3_uint64 rho = BIT(COL_pressure_altitude) | BIT(COL_oat);
+    const sqlite3_uint64 mass = BIT(COL_gross_mass);
+    const sqlite3_uint64 vx = BIT(COL_tas) | BIT(COL_ias) | BIT(COL_ground_speed) | rho;
+    const sqlite3_uint64 vz = BIT(COL_vertical_speed);
+    const sqlite3_uint64 vh = mass | rho;
+    if (col < N_SAMPLE) return BIT(col);
+    switch (col) {
+    case COL_height: return height;
+    case COL_on_ground: case COL_phase: return phase;
+    case COL_rho: return rho;
+    case COL_mass: case COL_mass_source: return mass;
+    case COL_vx: case COL_vx_source: return vx;
+    case COL_vz: return vz;
+    case COL_vh: return vh;
+    case COL_vrs_margin: case COL_vrs_margin_norm: case COL_in_vrs: return vx | vz | vh;
+    default: return 0;   /* vehicle, rotor_radius: from the flight */
+    }
+}
+
+/* Derived values of the current row, each computed on first use. */
+enum { HAVE_PHASE = 1, HAVE_RHO = 2, HAVE_MASS = 4, HAVE_VX = 8, HAVE_VH = 16, HAVE_VRS = 32 };
+
+/* Plans of xBestIndex (idxNum bits): which constraints xFilter gets, in this order. */
+enum { PLAN_FLIGHT = 1, PLAN_T_EQ = 2, PLAN_T_GT = 4, PLAN_T_GE = 8, PLAN_T_LT = 16,
+       PLAN_T_LE = 32 };
+
+typedef struct {
+    sqlite3_vtab base;
+    sqlite3 *db;
+} derived_vtab;
+
+typedef struct {
+    sqlite3_vtab_cursor base;
+    sqlite3_stmt *scan;          /* over table sample, for plan + columns */
+    int plan;
+    sqlite3_uint64 columns;      /* sample columns the scan reads */
+    int pos[N_SAMPLE];           /* column of the scan for each, or -1 */
+    int eof;
+    sqlite3_int64 rowid;
+
+    sqlite3_stmt *flight_query;  /* the flight and its vehicle, once per flight */
+    int have_flight;             /* the flight of flight_id is known */
+    sqlite3_int64 flight_id;
+    char *vehicle;
+    derived_flight flight;
+
+    sqlite3_uint64 got;          /* sample columns of the current row read so far */
+    int type[N_SAMPLE];          /* their SQLite types */
+    double num[N_SAMPLE];        /* their values as numbers, NAN for NULL and text */
+    int have;                    /* HAVE_* of the current row */
+    double height, rho, mass, vx, vh, margin_norm;
+    int on_ground;
+    flight_phase phase;
+    mass_source mass_from;
+    vx_source vx_from;
+} derived_cursor;
+
+static int set_error(sqlite3_vtab *vt, const char *what, sqlite3 *db)
+{
+    sqlite3_free(vt->zErrMsg);
+    vt->zErrMsg = sqlite3_mprintf("hfdm_sample_derived: %s: %s (sql/schema.sql makes it)", what,
+                                  sqlite3_errmsg(db));
+    return SQLITE_ERROR;
+}
+
+static int derived_connect(sqlite3 *db, void *aux, int argc, const char *const *argv,
+                           sqlite3_vtab **out, char **err)
+{
+    (void)aux;
+    (void)argc;
+    (void)argv;
+    (void)err;
+    sqlite3_str *s = sqlite3_str_new(db);
+    for (int col = 0; col < N_COLUMNS; col++)
+        sqlite3_str_appendf(s, "%s%s %s", col ? ", " : "CREATE TABLE x(", column_names[col],
+                            column_types[col]);
+    sqlite3_str_appendall(s, ")");
+    char *decl = sqlite3_str_finish(s);
+    if (!decl) return SQLITE_NOMEM;
+    int rc = sqlite3_declare_vtab(db, decl);
+    sqlite3_free(decl);
+    if (rc == SQLITE_OK) rc = sqlite3_vtab_config(db, SQLITE_VTAB_INNOCUOUS);
+    if (rc != SQLITE_OK) return rc;
+    derived_vtab *vt = sqlite3_malloc(sizeof *vt);
+    if (!vt) return SQLITE_NOMEM;
+    memset(vt, 0, sizeof *vt);
+    vt->db = db;
+    *out = &vt->base;
+    return SQLITE_OK;
+}
+
+static int derived_disconnect(sqlite3_vtab *vt)
+{
+    sqlite3_free(vt);
+    return SQLITE_OK;
+}
+
+/* Is the ORDER BY the scan's own order: (flight, t), or t alone under flight =? */
+static int order_is_scan(const sqlite3_index_info *info, int flight_fixed)
+{
+    int next = flight_fixed ? COL_t : COL_flight;
+    for (int i = 0; i < info->nOrderBy; i++) {
+        int col = info->aOrderBy[i].iColumn;
+        if (info->aOrderBy[i].desc) return 0;
+        if (col == COL_flight && flight_fixed) continue;
+        if (col != next || next > COL_t) return 0;
+        next++;
+    }
+    return 1;
+}
+
+static int derived_best_index(sqlite3_vtab *vt, sqlite3_index_info *info)
+{
+    int use[6] = {-1, -1, -1, -1, -1, -1};   /* constraint of each PLAN_* bit */
+    for (int i = 0; i < info->nConstraint; i++) {
+        const struct sqlite3_index_constraint *c = &info->aConstraint[i];
+        if (!c->usable) continue;
+        int bit = -1;
+        if (c->iColumn == COL_flight && c->op == SQLITE_INDEX_CONSTRAINT_EQ) bit = 0;
+        else if (c->iColumn == COL_t) {
+            switch (c->op) {
+            case SQLITE_INDEX_CONSTRAINT_EQ: bit = 1; break;
+            case SQLITE_INDEX_CONSTRAINT_GT: bit = 2; break;
+            case SQLITE_INDEX_CONSTRAINT_GE: bit = 3; break;
+            case SQLITE_INDEX_CONSTRAINT_LT: bit = 4; break;
+            case SQLITE_INDEX_CONSTRAINT_LE: bit = 5; break;
+            }
+        }
+        if (bit >= 0 && use[bit] < 0) use[bit] = i;
+    }
+    if (use[1] >= 0) use[2] = use[3] = use[4] = use[5] = -1;   /* t = alone */
+    if (use[2] >= 0) use[3] = -1;                              /* one lower bound */
+    if (use[4] >= 0) use[5] = -1;                              /* one upper bound */
+    int plan = 0, argc = 0;
+    double rows = 1e7;
+    for (int bit = 0; bit < 6; bit++) {
+        if (use[bit] < 0) continue;
+        plan |= 1 << bit;
+        info->aConstraintUsage[use[bit]].argvIndex = ++argc;
+        info->aConstraintUsage[use[bit]].omit = 1;
+        rows *= bit == 0 ? 3e-3 : bit == 1 ? 1e-5 : 0.3;
+    }
+    if ((plan & PLAN_FLIGHT) && (plan & PLAN_T_EQ)) info->idxFlags |= SQLITE_INDEX_SCAN_UNIQUE;
+    info->idxNum = plan;
+    info->estimatedRows = rows < 1 ? 1 : (sqlite3_int64)rows;
+    info->estimatedCost = rows < 1 ? 1 : rows;
+    info->orderByConsumed = order_is_scan(info, plan & PLAN_FLIGHT);
+    info->idxStr = sqlite3_mprintf("%llx", (unsigned long long)info->colUsed);
+    if (!info->idxStr) return SQLITE_NOMEM;
+    info->needToFreeIdxStr = 1;
+    (void)vt;
+    return SQLITE_OK;
+}
+
+static int derived_open(sqlite3_vtab *vt, sqlite3_vtab_cursor **out)
+{
+    derived_cursor *c = sqlite3_malloc(sizeof *c);
+    if (!c) return SQLITE_NOMEM;
+    memset(c, 0, sizeof *c);
+    c->plan = -1;
+    c->eof = 1;
+    (void)vt;
+    *out = &c->base;
+    return SQLITE_OK;
+}
+
+static int derived_close(sqlite3_vtab_cursor *cur)
+{
+    derived_cursor *c = (derived_cursor *)cur;
+    sqlite3_finalize(c->scan);
+    sqlite3_finalize(c->flight_query);
+    sqlite3_free(c->vehicle);
+    sqlite3_free(c);
+    return SQLITE_OK;
+}
+
+/* Prepares the scan of table sample that reads these columns under this plan. */
+static int prepare_scan(derived_cursor *c, int plan, sqlite3_uint64 columns)
+{
+    static const char *const bound[] = {"flight = ?", "t = ?", "t > ?", "t >= ?", "t < ?",
+                                        "t <= ?"};
+    derived_vtab *vt = (derived_vtab *)c->base.pVtab;
+    sqlite3_finalize(c->scan);
+    c->scan = NULL;
+    c->plan = -1;
+    sqlite3_str *s = sqlite3_str_new(vt->db);
+    int n = 0;
+    for (int col = 0; col < N_SAMPLE; col++) {
+        c->pos[col] = columns & BIT(col) ? n++ : -1;
+        if (c->pos[col] >= 0) sqlite3_str_appendf(s, "%s%s", n > 1 ? ", " : "SELECT ",
+                                                  column_names[col]);
+    }
+    sqlite3_str_appendall(s, " FROM main.sample");
+    for (int bit = 0, k = 0; bit < 6; bit++)
+        if (plan & (1 << bit)) sqlite3_str_appendf(s, " %s %s", k++ ? "AND" : "WHERE", bound[bit]);
+    sqlite3_str_appendall(s, " ORDER BY flight, t");
+    char *sql = sqlite3_str_finish(s);
+    if (!sql) return SQLITE_NOMEM;
+    int rc = sqlite3_prepare_v2(vt->db, sql, -1, &c->scan, NULL);
+    sqlite3_free(sql);
+    if (rc != SQLITE_OK) return set_error(&vt->base, "cannot read table sample", vt->db);
+    c->plan = plan;
+    c->columns = columns;
+    return SQLITE_OK;
+}
+
+/* A column as a number, NAN for NULL and text. Through sqlite3_value: the
+** sqlite3_column_* calls take the connection's mutex each. */
+static double value_number(sqlite3_stmt *st, int i)
+{
+    sqlite3_value *v = sqlite3_column_value(st, i);
+    int type = sqlite3_value_type(v);
+    return type == SQLITE_FLOAT || type == SQLITE_INTEGER ? sqlite3_value_double(v) : NAN;
+}
+
+/* Reads the scan row's flight from table flight (and vehicle), unless it is
+** the one already known; 0 when the flight is not in table flight. */
+static int load_flight(derived_cursor *c, int *found)
+{
+    static const char sql[] =
+        "SELECT f.vehicle, f.takeoff_mass, f.landing_mass, f.t_first, f.t_last,"
+        " v.rotor_radius, v.empty_mass, v.max_gross_mass"
+        " FROM main.flight f LEFT JOIN main.vehicle v ON v.vehicle = f.vehicle WHERE f.id = ?1";
+    derived_vtab *vt = (derived_vtab *)c->base.pVtab;
+    int integer = sqlite3_column_type(c->scan, 0) == SQLITE_INTEGER;
+    sqlite3_int64 id = sqlite3_column_int64(c->scan, 0);
+    if (integer && c->have_flight && id == c->flight_id) {
+        *found = 1;
+        return SQLITE_OK;
+    }
+    if (!c->flight_query && sqlite3_prepare_v2(vt->db, sql, -1, &c->flight_query, NULL) != SQLITE_OK)
+        return set_error(&vt->base, "cannot read tables flight and vehicle", vt->db);
+    sqlite3_stmt *q = c->flight_query;
+    sqlite3_bind_value(q, 1, sqlite3_column_value(c->scan, 0));
+    int rc = sqlite3_step(q);
+    *found = rc == SQLITE_ROW;
+    c->have_flight = 0;
+    sqlite3_free(c->vehicle);
+    c->vehicle = NULL;
+    if (*found) {
+        const unsigned char *vehicle = sqlite3_column_text(q, 0);
+        if (vehicle && !(c->vehicle = sqlite3_mprintf("%s", vehicle))) rc = SQLITE_NOMEM;
+        double *f[] = {&c->flight.takeoff_mass, &c->flight.landing_mass, &c->flight.t_first,
+                       &c->flight.t_last, &c->flight.rotor_radius, &c->flight.empty_mass,
+                       &c->flight.max_gross_mass};
+        for (int k = 0; k < 7; k++) *f[k] = value_number(q, 1 + k);
+        c->have_flight = integer;
+        c->flight_id = id;
+    }
+    sqlite3_reset(q);
+    if (rc == SQLITE_NOMEM) return rc;
+    if (rc != SQLITE_ROW && rc != SQLITE_DONE)
+        return set_error(&vt->base, "cannot read tables flight and vehicle", vt->db);
+    return SQLITE_OK;
+}
+
+/* Steps to the next sample whose flight is in table flight. */
+static int step_row(derived_cursor *c)
+{
+    derived_vtab *vt = (derived_vtab *)c->base.pVtab;
+    for (;;) {
+        int rc = sqlite3_step(c->scan);
+        if (rc == SQLITE_DONE) {
+            c->eof = 1;
+            return SQLITE_OK;
+        }
+        if (rc != SQLITE_ROW) return set_error(&vt->base, "cannot read table sample", vt->db);
+        int found = 0;
+        if ((rc = load_flight(c, &found)) != SQLITE_OK) return rc;
+        if (found) break;
+    }
+    c->eof = 0;
+    c->got = 0;
+    c->have = 0;
+    c->rowid++;
+    return SQLITE_OK;
+}
+
+static int derived_filter(sqlite3_vtab_cursor *cur, int plan, const char *idx, int argc,
+                          sqlite3_value **argv)
+{
+    derived_cursor *c = (derived_cursor *)cur;
+    sqlite3_uint64 used = idx ? strtoull(idx, NULL, 16) : ~(sqlite3_uint64)0;
+    sqlite3_uint64 columns = BIT(COL_flight) | BIT(COL_t);
+    for (int col = 0; col < N_COLUMNS; col++)   /* fewer than 64: colUsed is exact */
+        if (used & BIT(col)) columns |= inputs_of(col);
+    int rc;
+    if (c->scan && c->plan == plan && c->columns == columns) {
+        sqlite3_reset(c->scan);
+        sqlite3_clear_bindings(c->scan);
+    } else if ((rc = prepare_scan(c, plan, columns)) != SQLITE_OK) {
+        return rc;
+    }
+    for (int i = 0; i < argc; i++) sqlite3_bind_value(c->scan, i + 1, argv[i]);
+    c->rowid = 0;
+    return step_row(c);
+}
+
+static int derived_next(sqlite3_vtab_cursor *cur)
+{
+    return step_row((derived_cursor *)cur);
+}
+
+static int derived_eof(sqlite3_vtab_cursor *cur)
+{
+    return ((derived_cursor *)cur)->eof;
+}
+
+static int derived_rowid(sqlite3_vtab_cursor *cur, sqlite3_int64 *rowid)
+{
+    *rowid = ((derived_cursor *)cur)->rowid;
+    return SQLITE_OK;
+}
+
+/* Reads the row's sample column col once: its type and, for a number, its value. */
+static void read_input(derived_cursor *c, int col)
+{
+    c->got |= BIT(col);
+    c->type[col] = SQLITE_NULL;
+    c->num[col] = NAN;
+    if (c->pos[col] < 0) return;
+    sqlite3_value *v = sqlite3_column_value(c->scan, c->pos[col]);
+    c->type[col] = sqlite3_value_type(v);
+    if (c->type[col] == SQLITE_FLOAT || c->type[col] == SQLITE_INTEGER)
+        c->num[col] = sqlite3_value_double(v);
+}
+
+/* A sample column of the row as a number (NAN: masked or not a number). */
+static double input(derived_cursor *c, int col)
+{
+    if (!(c->got & BIT(col))) read_input(c, col);
+    return c->num[col];
+}
+
+static void need_phase(derived_cursor *c)
+{
+    if (c->have & HAVE_PHASE) return;
+    c->height = derived_height(input(c, COL_height_agl), input(c, COL_pressure_altitude),
+                               input(c, COL_ground_elevation));
+    c->on_ground = derived_on_ground(input(c, COL_weight_on_skids), c->height);
+    c->phase = derived_phase(c->on_ground, input(c, COL_ground_speed), c->height);
+    c->have |= HAVE_PHASE;
+}
+
+static double rho_of(derived_cursor *c)
+{
+    if (!(c->have & HAVE_RHO)) {
+        c->rho = derived_density(input(c, COL_pressure_altitude), input(c, COL_oat));
+        c->have |= HAVE_RHO;
+    }
+    return c->rho;
+}
+
+static double mass_of(derived_cursor *c)
+{
+    if (!(c->have & HAVE_MASS)) {
+        c->mass = derived_mass(input(c, COL_gross_mass), input(c, COL_t), &c->flight,
+                               &c->mass_from);
+        c->have |= HAVE_MASS;
+    }
+    return c->mass;
+}
+
+static double vx_of(derived_cursor *c)
+{
+    if (!(c->have & HAVE_VX)) {
+        c->vx = derived_vx(input(c, COL_tas), input(c, COL_ias), rho_of(c),
+                           input(c, COL_ground_speed), &c->vx_from);
+        c->have |= HAVE_VX;
+    }
+    return c->vx;
+}
+
+static double vh_of(derived_cursor *c)
+{
+    if (!(c->have & HAVE_VH)) {
+        c->vh = derived_vh(mass_of(c), rho_of(c), c->flight.rotor_radius);
+        c->have |= HAVE_VH;
+    }
+    return c->vh;
+}
+
+static double margin_of(derived_cursor *c)
+{
+    if (!(c->have & HAVE_VRS)) {
+        c->margin_norm = derived_vrs_margin_norm(vx_of(c), input(c, COL_vertical_speed), vh_of(c));
+        c->have |= HAVE_VRS;
+    }
+    return c->margin_norm;
+}
+
+static void result_number(sqlite3_context *ctx, double x)
+{
+    if (!isnan(x)) sqlite3_result_double(ctx, x);
+}
+
+static void result_text(sqlite3_context *ctx, const char *s)
+{
+    if (s) sqlite3_result_text(ctx, s, -1, SQLITE_STATIC);
+}
+
+static int derived_column(sqlite3_vtab_cursor *cur, sqlite3_context *ctx, int col)
+{
+    derived_cursor *c = (derived_cursor *)cur;
+    if (col < N_SAMPLE) {   /* as stored */
+        if (!(c->got & BIT(col))) read_input(c, col);
+        switch (c->type[col]) {
+        case SQLITE_FLOAT: sqlite3_result_double(ctx, c->num[col]); break;
+        case SQLITE_INTEGER: sqlite3_result_int64(ctx, sqlite3_column_int64(c->scan, c->pos[col])); break;
+        case SQLITE_NULL: break;
+        default: sqlite3_result_value(ctx, sqlite3_column_value(c->scan, c->pos[col]));
+        }
+        return SQLITE_OK;
+    }
+    if (col <= COL_phase) need_phase(c);
+    switch (col) {
+    case COL_height: result_number(ctx, c->height); break;
+    case COL_on_ground: if (c->on_ground >= 0) sqlite3_result_int(ctx, c->on_ground); break;
+    case COL_phase: result_text(ctx, flight_phase_name(c->phase)); break;
+    case COL_vehicle:
+        if (c->vehicle) sqlite3_result_text(ctx, c->vehicle, -1, SQLITE_TRANSIENT);
+        break;
+    case COL_rotor_radius: result_number(ctx, c->flight.rotor_radius); break;
+    case COL_rho: result_number(ctx, rho_of(c)); break;
+    case COL_mass: result_number(ctx, mass_of(c)); break;
+    case COL_mass_source: mass_of(c); result_text(ctx, mass_source_name(c->mass_from)); break;
+    case COL_vx: result_number(ctx, vx_of(c)); break;
+    case COL_vx_source: vx_of(c); result_text(ctx, vx_source_name(c->vx_from)); break;
+    case COL_vz: result_number(ctx, input(c, COL_vertical_speed)); break;
+    case COL_vh: result_number(ctx, vh_of(c)); break;
+    case COL_vrs_margin: result_number(ctx, vh_of(c) * margin_of(c)); break;
+    case COL_vrs_margin_norm: result_number(ctx, margin_of(c)); break;
+    case COL_in_vrs: if (!isnan(margin_of(c))) sqlite3_result_int(ctx, c->margin_norm < 0); break;
+    }
+    return SQLITE_OK;
+}
+
+static const sqlite3_module derived_module = {
+    .iVersion = 0,
+    .xCreate = NULL,            /* eponymous only */
+    .xConnect = derived_connect,
+    .xBestIndex = derived_best_index,
+    .xDisconnect = derived_disconnect,
+    .xDestroy = derived_disconnect,
+    .xOpen = derived_open,
+    .xClose = derived_close,
+    .xFilter = derived_filter,
+    .xNext = derived_next,
+    .xEof = derived_eof,
+    .xColumn = derived_column,
+    .xRowid = derived_rowid,
+};
+
+int hfdm_register_sample_derived(sqlite3 *db)
+{
+    return sqlite3_create_module_v2(db, "hfdm_sample_derived", &derived_module, NULL, NULL);
+}
