@@ -21,7 +21,7 @@ SQLITE_EXTENSION_INIT3
 ** (the density five times for one margin), joins flight and vehicle at every
 ** row, and reads every column in the VDBE. Here a row reads only the sample
 ** columns the statement uses (colUsed) and what those need, computes each
-** derived group at most once, and looks up the flight once per flight.
+** derived value at most once, and looks up the flight once per flight.
 **
 ** Constraints used: flight = (IN becomes one scan a value), t =, >, >=, <,
 ** <=; ORDER BY flight, t (or t under flight =) is consumed.
@@ -113,7 +113,8 @@ typedef struct {
     sqlite3_int64 rowid;
 
     sqlite3_stmt *flight_query;  /* the flight and its vehicle, once per flight */
-    int have_flight;             /* the flight of flight_id is known */
+    int have_flight;             /* flight_id has been looked up */
+    int flight_found;            /* and is in table flight */
     sqlite3_int64 flight_id;
     char *vehicle;
     derived_flight flight;
@@ -129,12 +130,15 @@ typedef struct {
     vx_source vx_from;
 } derived_cursor;
 
-static int set_error(sqlite3_vtab *vt, const char *what, sqlite3 *db)
+/* The table's error: what it could not read and SQLite's reason; the hint
+** at the schema when a table or column is missing (prepare failed). */
+static int set_error(derived_vtab *vt, int rc, const char *what, int at_prepare)
 {
-    sqlite3_free(vt->zErrMsg);
-    vt->zErrMsg = sqlite3_mprintf("hfdm_sample_derived: %s: %s (sql/schema.sql makes it)", what,
-                                  sqlite3_errmsg(db));
-    return SQLITE_ERROR;
+    sqlite3_free(vt->base.zErrMsg);
+    vt->base.zErrMsg = sqlite3_mprintf("hfdm_sample_derived: cannot read %s: %s%s", what,
+                                       sqlite3_errmsg(vt->db),
+                                       at_prepare ? " (sql/schema.sql makes it)" : "");
+    return rc == SQLITE_OK || rc == SQLITE_ROW || rc == SQLITE_DONE ? SQLITE_ERROR : rc;
 }
 
 static int derived_connect(sqlite3 *db, void *aux, int argc, const char *const *argv,
@@ -272,7 +276,7 @@ static int prepare_scan(derived_cursor *c, int plan, sqlite3_uint64 columns)
     if (!sql) return SQLITE_NOMEM;
     int rc = sqlite3_prepare_v2(vt->db, sql, -1, &c->scan, NULL);
     sqlite3_free(sql);
-    if (rc != SQLITE_OK) return set_error(&vt->base, "cannot read table sample", vt->db);
+    if (rc != SQLITE_OK) return set_error(vt, rc, "table sample", 1);
     c->plan = plan;
     c->columns = columns;
     return SQLITE_OK;
@@ -288,7 +292,7 @@ static double value_number(sqlite3_stmt *st, int i)
 }
 
 /* Reads the scan row's flight from table flight (and vehicle), unless it is
-** the one already known; 0 when the flight is not in table flight. */
+** the one already looked up; *found is 0 when the flight is not there. */
 static int load_flight(derived_cursor *c, int *found)
 {
     static const char sql[] =
@@ -299,16 +303,19 @@ static int load_flight(derived_cursor *c, int *found)
     int integer = sqlite3_column_type(c->scan, 0) == SQLITE_INTEGER;
     sqlite3_int64 id = sqlite3_column_int64(c->scan, 0);
     if (integer && c->have_flight && id == c->flight_id) {
-        *found = 1;
+        *found = c->flight_found;
         return SQLITE_OK;
     }
-    if (!c->flight_query && sqlite3_prepare_v2(vt->db, sql, -1, &c->flight_query, NULL) != SQLITE_OK)
-        return set_error(&vt->base, "cannot read tables flight and vehicle", vt->db);
+    int rc;
+    if (!c->flight_query
+        && (rc = sqlite3_prepare_v2(vt->db, sql, -1, &c->flight_query, NULL)) != SQLITE_OK)
+        return set_error(vt, rc, "tables flight and vehicle", 1);
     sqlite3_stmt *q = c->flight_query;
     sqlite3_bind_value(q, 1, sqlite3_column_value(c->scan, 0));
-    int rc = sqlite3_step(q);
-    *found = rc == SQLITE_ROW;
-    c->have_flight = 0;
+    rc = sqlite3_step(q);
+    *found = c->flight_found = rc == SQLITE_ROW;
+    c->have_flight = integer;
+    c->flight_id = id;
     sqlite3_free(c->vehicle);
     c->vehicle = NULL;
     if (*found) {
@@ -318,13 +325,11 @@ static int load_flight(derived_cursor *c, int *found)
                        &c->flight.t_last, &c->flight.rotor_radius, &c->flight.empty_mass,
                        &c->flight.max_gross_mass};
         for (int k = 0; k < 7; k++) *f[k] = value_number(q, 1 + k);
-        c->have_flight = integer;
-        c->flight_id = id;
     }
     sqlite3_reset(q);
+    if (rc == SQLITE_NOMEM || (rc != SQLITE_ROW && rc != SQLITE_DONE)) c->have_flight = 0;
     if (rc == SQLITE_NOMEM) return rc;
-    if (rc != SQLITE_ROW && rc != SQLITE_DONE)
-        return set_error(&vt->base, "cannot read tables flight and vehicle", vt->db);
+    if (rc != SQLITE_ROW && rc != SQLITE_DONE) return set_error(vt, rc, "tables flight and vehicle", 0);
     return SQLITE_OK;
 }
 
@@ -338,7 +343,7 @@ static int step_row(derived_cursor *c)
             c->eof = 1;
             return SQLITE_OK;
         }
-        if (rc != SQLITE_ROW) return set_error(&vt->base, "cannot read table sample", vt->db);
+        if (rc != SQLITE_ROW) return set_error(vt, rc, "table sample", 0);
         int found = 0;
         if ((rc = load_flight(c, &found)) != SQLITE_OK) return rc;
         if (found) break;
