@@ -94,9 +94,20 @@ static sqlite3_uint64 inputs_of(int col)
 /* Derived values of the current row, each computed on first use. */
 enum { HAVE_PHASE = 1, HAVE_RHO = 2, HAVE_MASS = 4, HAVE_VX = 8, HAVE_VH = 16, HAVE_VRS = 32 };
 
-/* Plans of xBestIndex (idxNum bits): which constraints xFilter gets, in this order. */
-enum { PLAN_FLIGHT = 1, PLAN_T_EQ = 2, PLAN_T_GT = 4, PLAN_T_GE = 8, PLAN_T_LT = 16,
-       PLAN_T_LE = 32 };
+/* The constraints a plan can use: bit k of xBestIndex's idxNum is term k,
+** and xFilter gets the values of the bits set, in this order. */
+static const struct {
+    int column, op;
+    const char *sql;
+} plan_terms[] = {
+    {COL_flight, SQLITE_INDEX_CONSTRAINT_EQ, "flight = ?"},
+    {COL_t, SQLITE_INDEX_CONSTRAINT_EQ, "t = ?"},
+    {COL_t, SQLITE_INDEX_CONSTRAINT_GT, "t > ?"},
+    {COL_t, SQLITE_INDEX_CONSTRAINT_GE, "t >= ?"},
+    {COL_t, SQLITE_INDEX_CONSTRAINT_LT, "t < ?"},
+    {COL_t, SQLITE_INDEX_CONSTRAINT_LE, "t <= ?"},
+};
+enum { N_TERMS = sizeof plan_terms / sizeof plan_terms[0], PLAN_FLIGHT = 1, PLAN_T_EQ = 2 };
 
 typedef struct {
     sqlite3_vtab base;
@@ -189,29 +200,20 @@ static int order_is_scan(const sqlite3_index_info *info, int flight_fixed)
 
 static int derived_best_index(sqlite3_vtab *vt, sqlite3_index_info *info)
 {
-    int use[6] = {-1, -1, -1, -1, -1, -1};   /* constraint of each PLAN_* bit */
+    int use[N_TERMS];   /* the constraint taken for each term, or -1 */
+    for (int k = 0; k < N_TERMS; k++) use[k] = -1;
     for (int i = 0; i < info->nConstraint; i++) {
         const struct sqlite3_index_constraint *c = &info->aConstraint[i];
-        if (!c->usable) continue;
-        int bit = -1;
-        if (c->iColumn == COL_flight && c->op == SQLITE_INDEX_CONSTRAINT_EQ) bit = 0;
-        else if (c->iColumn == COL_t) {
-            switch (c->op) {
-            case SQLITE_INDEX_CONSTRAINT_EQ: bit = 1; break;
-            case SQLITE_INDEX_CONSTRAINT_GT: bit = 2; break;
-            case SQLITE_INDEX_CONSTRAINT_GE: bit = 3; break;
-            case SQLITE_INDEX_CONSTRAINT_LT: bit = 4; break;
-            case SQLITE_INDEX_CONSTRAINT_LE: bit = 5; break;
-            }
-        }
-        if (bit >= 0 && use[bit] < 0) use[bit] = i;
+        for (int k = 0; c->usable && k < N_TERMS; k++)
+            if (c->iColumn == plan_terms[k].column && c->op == plan_terms[k].op && use[k] < 0)
+                use[k] = i;
     }
     if (use[1] >= 0) use[2] = use[3] = use[4] = use[5] = -1;   /* t = alone */
     if (use[2] >= 0) use[3] = -1;                              /* one lower bound */
     if (use[4] >= 0) use[5] = -1;                              /* one upper bound */
     int plan = 0, argc = 0;
     double rows = 1e7;
-    for (int bit = 0; bit < 6; bit++) {
+    for (int bit = 0; bit < N_TERMS; bit++) {
         if (use[bit] < 0) continue;
         plan |= 1 << bit;
         info->aConstraintUsage[use[bit]].argvIndex = ++argc;
@@ -255,8 +257,6 @@ static int derived_close(sqlite3_vtab_cursor *cur)
 /* Prepares the scan of table sample that reads these columns under this plan. */
 static int prepare_scan(derived_cursor *c, int plan, sqlite3_uint64 columns)
 {
-    static const char *const bound[] = {"flight = ?", "t = ?", "t > ?", "t >= ?", "t < ?",
-                                        "t <= ?"};
     derived_vtab *vt = (derived_vtab *)c->base.pVtab;
     sqlite3_finalize(c->scan);
     c->scan = NULL;
@@ -269,8 +269,9 @@ static int prepare_scan(derived_cursor *c, int plan, sqlite3_uint64 columns)
                                                   column_names[col]);
     }
     sqlite3_str_appendall(s, " FROM main.sample");
-    for (int bit = 0, k = 0; bit < 6; bit++)
-        if (plan & (1 << bit)) sqlite3_str_appendf(s, " %s %s", k++ ? "AND" : "WHERE", bound[bit]);
+    for (int bit = 0, k = 0; bit < N_TERMS; bit++)
+        if (plan & (1 << bit))
+            sqlite3_str_appendf(s, " %s %s", k++ ? "AND" : "WHERE", plan_terms[bit].sql);
     sqlite3_str_appendall(s, " ORDER BY flight, t");
     char *sql = sqlite3_str_finish(s);
     if (!sql) return SQLITE_NOMEM;
