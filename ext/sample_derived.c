@@ -20,8 +20,9 @@ SQLITE_EXTENSION_INIT3
 ** expressions, and SQLite evaluates an expression anew at each reference
 ** (the density five times for one margin), joins flight and vehicle at every
 ** row, and reads every column in the VDBE. Here a row reads only the sample
-** columns the statement uses (colUsed) and what those need, computes each
-** derived value at most once, and looks up the flight once per flight.
+** columns the statement uses (colUsed) and what those need, and computes
+** each derived value at most once; the flights are visited in id order
+** (table flight with its vehicle) and each one's samples scanned in turn.
 **
 ** Constraints used: flight = (IN becomes one scan a value), t =, >, >=, <,
 ** <=; ORDER BY flight, t (or t under flight =) is consumed.
@@ -95,12 +96,13 @@ static sqlite3_uint64 inputs_of(int col)
 enum { HAVE_PHASE = 1, HAVE_RHO = 2, HAVE_MASS = 4, HAVE_VX = 8, HAVE_VH = 16, HAVE_VRS = 32 };
 
 /* The constraints a plan can use: bit k of xBestIndex's idxNum is term k,
-** and xFilter gets the values of the bits set, in this order. */
+** and xFilter gets the values of the bits set, in this order. The flight
+** selects the rows of table flight to visit; the t terms are the scan's. */
 static const struct {
     int column, op;
     const char *sql;
 } plan_terms[] = {
-    {COL_flight, SQLITE_INDEX_CONSTRAINT_EQ, "flight = ?"},
+    {COL_flight, SQLITE_INDEX_CONSTRAINT_EQ, NULL},
     {COL_t, SQLITE_INDEX_CONSTRAINT_EQ, "t = ?"},
     {COL_t, SQLITE_INDEX_CONSTRAINT_GT, "t > ?"},
     {COL_t, SQLITE_INDEX_CONSTRAINT_GE, "t >= ?"},
@@ -116,18 +118,15 @@ typedef struct {
 
 typedef struct {
     sqlite3_vtab_cursor base;
-    sqlite3_stmt *scan;          /* over table sample, for plan + columns */
-    int plan;
+    int plan;                    /* of the statements below, -1: none */
     sqlite3_uint64 columns;      /* sample columns the scan reads */
-    int pos[N_SAMPLE];           /* column of the scan for each, or -1 */
+    sqlite3_stmt *flights;       /* the flights to visit, with their vehicles, by id */
+    sqlite3_stmt *scan;          /* one flight's samples */
+    int pos[N_SAMPLE];           /* column of the scan for each sample column, or -1 */
     int eof;
     sqlite3_int64 rowid;
 
-    sqlite3_stmt *flight_query;  /* the flight and its vehicle, once per flight */
-    int have_flight;             /* flight_id has been looked up */
-    int flight_found;            /* and is in table flight */
-    sqlite3_int64 flight_id;
-    char *vehicle;
+    const char *vehicle;         /* of the current flight (its row in flights) */
     derived_flight flight;
 
     sqlite3_uint64 got;          /* sample columns of the current row read so far */
@@ -247,19 +246,29 @@ static int derived_open(sqlite3_vtab *vt, sqlite3_vtab_cursor **out)
 static int derived_close(sqlite3_vtab_cursor *cur)
 {
     derived_cursor *c = (derived_cursor *)cur;
+    sqlite3_finalize(c->flights);
     sqlite3_finalize(c->scan);
-    sqlite3_finalize(c->flight_query);
-    sqlite3_free(c->vehicle);
     sqlite3_free(c);
     return SQLITE_OK;
 }
 
-/* Prepares the scan of table sample that reads these columns under this plan. */
-static int prepare_scan(derived_cursor *c, int plan, sqlite3_uint64 columns)
+/* Prepares the statements of a plan that read these sample columns: the
+** flights (one, under flight =) and the scan of one flight's samples. The
+** scan stops at the flight's last sample when it starts, so that a
+** statement inserting into sample what it reads here (which SQLite would
+** run from a copy for a view) cannot read its own rows without end. */
+static int prepare_plan(derived_cursor *c, int plan, sqlite3_uint64 columns)
 {
+#define FLIGHTS "SELECT f.id, f.vehicle, f.takeoff_mass, f.landing_mass, f.t_first, f.t_last," \
+                " v.rotor_radius, v.empty_mass, v.max_gross_mass" \
+                " FROM main.flight f LEFT JOIN main.vehicle v ON v.vehicle = f.vehicle"
+    static const char one_flight[] = FLIGHTS " WHERE f.id = ?1";
+    static const char all_flights[] = FLIGHTS " ORDER BY f.id";
+#undef FLIGHTS
     derived_vtab *vt = (derived_vtab *)c->base.pVtab;
+    sqlite3_finalize(c->flights);
     sqlite3_finalize(c->scan);
-    c->scan = NULL;
+    c->flights = c->scan = NULL;
     c->plan = -1;
     sqlite3_str *s = sqlite3_str_new(vt->db);
     int n = 0;
@@ -268,16 +277,19 @@ static int prepare_scan(derived_cursor *c, int plan, sqlite3_uint64 columns)
         if (c->pos[col] >= 0) sqlite3_str_appendf(s, "%s%s", n > 1 ? ", " : "SELECT ",
                                                   column_names[col]);
     }
-    sqlite3_str_appendall(s, " FROM main.sample");
-    for (int bit = 0, k = 0; bit < N_TERMS; bit++)
-        if (plan & (1 << bit))
-            sqlite3_str_appendf(s, " %s %s", k++ ? "AND" : "WHERE", plan_terms[bit].sql);
-    sqlite3_str_appendall(s, " ORDER BY flight, t");
+    sqlite3_str_appendall(s, " FROM main.sample WHERE flight = ?1"
+                             " AND t <= (SELECT max(t) FROM main.sample WHERE flight = ?1)");
+    for (int bit = 1; bit < N_TERMS; bit++)
+        if (plan & (1 << bit)) sqlite3_str_appendf(s, " AND %s", plan_terms[bit].sql);
+    sqlite3_str_appendall(s, " ORDER BY t");
     char *sql = sqlite3_str_finish(s);
     if (!sql) return SQLITE_NOMEM;
     int rc = sqlite3_prepare_v2(vt->db, sql, -1, &c->scan, NULL);
     sqlite3_free(sql);
     if (rc != SQLITE_OK) return set_error(vt, rc, "table sample", 1);
+    rc = sqlite3_prepare_v2(vt->db, plan & PLAN_FLIGHT ? one_flight : all_flights, -1,
+                            &c->flights, NULL);
+    if (rc != SQLITE_OK) return set_error(vt, rc, "tables flight and vehicle", 1);
     c->plan = plan;
     c->columns = columns;
     return SQLITE_OK;
@@ -292,62 +304,26 @@ static double value_number(sqlite3_stmt *st, int i)
     return type == SQLITE_FLOAT || type == SQLITE_INTEGER ? sqlite3_value_double(v) : NAN;
 }
 
-/* Reads the scan row's flight from table flight (and vehicle), unless it is
-** the one already looked up; *found is 0 when the flight is not there. */
-static int load_flight(derived_cursor *c, int *found)
-{
-    static const char sql[] =
-        "SELECT f.vehicle, f.takeoff_mass, f.landing_mass, f.t_first, f.t_last,"
-        " v.rotor_radius, v.empty_mass, v.max_gross_mass"
-        " FROM main.flight f LEFT JOIN main.vehicle v ON v.vehicle = f.vehicle WHERE f.id = ?1";
-    derived_vtab *vt = (derived_vtab *)c->base.pVtab;
-    int integer = sqlite3_column_type(c->scan, 0) == SQLITE_INTEGER;
-    sqlite3_int64 id = sqlite3_column_int64(c->scan, 0);
-    if (integer && c->have_flight && id == c->flight_id) {
-        *found = c->flight_found;
-        return SQLITE_OK;
-    }
-    int rc;
-    if (!c->flight_query
-        && (rc = sqlite3_prepare_v2(vt->db, sql, -1, &c->flight_query, NULL)) != SQLITE_OK)
-        return set_error(vt, rc, "tables flight and vehicle", 1);
-    sqlite3_stmt *q = c->flight_query;
-    sqlite3_bind_value(q, 1, sqlite3_column_value(c->scan, 0));
-    rc = sqlite3_step(q);
-    *found = c->flight_found = rc == SQLITE_ROW;
-    c->have_flight = integer;
-    c->flight_id = id;
-    sqlite3_free(c->vehicle);
-    c->vehicle = NULL;
-    if (*found) {
-        const unsigned char *vehicle = sqlite3_column_text(q, 0);
-        if (vehicle && !(c->vehicle = sqlite3_mprintf("%s", vehicle))) rc = SQLITE_NOMEM;
-        double *f[] = {&c->flight.takeoff_mass, &c->flight.landing_mass, &c->flight.t_first,
-                       &c->flight.t_last, &c->flight.rotor_radius, &c->flight.empty_mass,
-                       &c->flight.max_gross_mass};
-        for (int k = 0; k < 7; k++) *f[k] = value_number(q, 1 + k);
-    }
-    sqlite3_reset(q);
-    if (rc == SQLITE_NOMEM || (rc != SQLITE_ROW && rc != SQLITE_DONE)) c->have_flight = 0;
-    if (rc == SQLITE_NOMEM) return rc;
-    if (rc != SQLITE_ROW && rc != SQLITE_DONE) return set_error(vt, rc, "tables flight and vehicle", 0);
-    return SQLITE_OK;
-}
-
-/* Steps to the next sample whose flight is in table flight. */
+/* Steps to the next sample: the scan's next row, else the next flight's first. */
 static int step_row(derived_cursor *c)
 {
     derived_vtab *vt = (derived_vtab *)c->base.pVtab;
-    for (;;) {
-        int rc = sqlite3_step(c->scan);
+    int rc;
+    while ((rc = sqlite3_step(c->scan)) != SQLITE_ROW) {
+        if (rc != SQLITE_DONE) return set_error(vt, rc, "table sample", 0);
+        rc = sqlite3_step(c->flights);
         if (rc == SQLITE_DONE) {
             c->eof = 1;
             return SQLITE_OK;
         }
-        if (rc != SQLITE_ROW) return set_error(vt, rc, "table sample", 0);
-        int found = 0;
-        if ((rc = load_flight(c, &found)) != SQLITE_OK) return rc;
-        if (found) break;
+        if (rc != SQLITE_ROW) return set_error(vt, rc, "tables flight and vehicle", 0);
+        c->vehicle = (const char *)sqlite3_column_text(c->flights, 1);
+        double *f[] = {&c->flight.takeoff_mass, &c->flight.landing_mass, &c->flight.t_first,
+                       &c->flight.t_last, &c->flight.rotor_radius, &c->flight.empty_mass,
+                       &c->flight.max_gross_mass};
+        for (int k = 0; k < 7; k++) *f[k] = value_number(c->flights, 2 + k);
+        sqlite3_reset(c->scan);
+        sqlite3_bind_value(c->scan, 1, sqlite3_column_value(c->flights, 0));
     }
     c->eof = 0;
     c->got = 0;
@@ -361,17 +337,20 @@ static int derived_filter(sqlite3_vtab_cursor *cur, int plan, const char *idx, i
 {
     derived_cursor *c = (derived_cursor *)cur;
     sqlite3_uint64 used = idx ? strtoull(idx, NULL, 16) : ~(sqlite3_uint64)0;
-    sqlite3_uint64 columns = BIT(COL_flight) | BIT(COL_t);
+    sqlite3_uint64 columns = BIT(COL_t);
     for (int col = 0; col < N_COLUMNS; col++)   /* fewer than 64: colUsed is exact */
         if (used & BIT(col)) columns |= inputs_of(col);
     int rc;
     if (c->scan && c->plan == plan && c->columns == columns) {
+        sqlite3_reset(c->flights);
         sqlite3_reset(c->scan);
-        sqlite3_clear_bindings(c->scan);
-    } else if ((rc = prepare_scan(c, plan, columns)) != SQLITE_OK) {
+    } else if ((rc = prepare_plan(c, plan, columns)) != SQLITE_OK) {
         return rc;
     }
-    for (int i = 0; i < argc; i++) sqlite3_bind_value(c->scan, i + 1, argv[i]);
+    int arg = 0;
+    if (plan & PLAN_FLIGHT) sqlite3_bind_value(c->flights, 1, argv[arg++]);
+    for (int k = 2; arg < argc; k++) sqlite3_bind_value(c->scan, k, argv[arg++]);
+    sqlite3_bind_null(c->scan, 1);   /* no flight yet: the scan gives nothing */
     c->rowid = 0;
     return step_row(c);
 }

@@ -135,6 +135,14 @@ FROM sample_derived WHERE flight = 4;
 UPDATE flight SET vehicle = 'nomass' WHERE id = 4;
 SELECT 'and a changed flight', vehicle = 'nomass' AND rotor_radius = 5 FROM sample_derived WHERE flight = 4 AND t = 0;
 
+-- A statement that inserts into sample what it reads through the table
+-- reads each flight as it was when it got there (as from a copy for a view).
+INSERT INTO sample (flight, t) SELECT flight, t + 1000 FROM sample_derived WHERE flight = 3;
+SELECT 'inserting into sample what one flight gives: its rows once', count(*) = 82 FROM sample WHERE flight = 3;
+INSERT INTO sample (flight, t) SELECT flight, t + 2000 FROM sample_derived WHERE flight + 0 IN (1, 2);
+SELECT 'and what a scan of every flight gives', count(*) = 2 * 41 FROM sample WHERE t >= 2000;
+DELETE FROM sample WHERE t >= 1000;
+
 PRAGMA trusted_schema = OFF;
 SELECT 'the view under trusted_schema off (innocuous table)', count(*) = 42 FROM sample_derived WHERE flight = 4;
 PRAGMA trusted_schema = ON;
