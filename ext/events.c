@@ -223,7 +223,7 @@ static char *pass_sql(const detector *d, const int *cols, int n_cols, int *value
     char **text = sqlite3_malloc64(sizeof *text * (sqlite3_uint64)(n_cols ? n_cols : 1));
     value_bound *bound = sqlite3_malloc64(sizeof *bound * (sqlite3_uint64)(n_cols ? n_cols : 1));
     int n = 0, ok = text != NULL && bound != NULL;
-    sqlite3_str_appendall(s, "SELECT t, lat, lon");
+    sqlite3_str_appendall(s, "SELECT * FROM (SELECT t, lat, lon");
     for (int c = 0; ok && c < n_cols; c++) {
         char *col = definition_column(d->db, &d->defs[cols[c]]);
         if (!col) { ok = 0; break; }
@@ -233,19 +233,23 @@ static char *pass_sql(const detector *d, const int *cols, int n_cols, int *value
             text[n] = col;
             bound[n].at_least = bound[n].at_most = NAN;
             n++;
-            sqlite3_str_appendf(s, ",\n%s", col);
+            sqlite3_str_appendf(s, ",\n%s AS v%d", col, n - 1);
         } else {
             sqlite3_free(col);
         }
         bound_widen(&bound[k], &d->defs[cols[c]].rule);
         value_of[c] = k;
     }
-    sqlite3_str_appendall(s, "\nFROM main.sample_derived WHERE flight = ?1 AND (0");
+    /* The filter outside: a window function may not stand in a WHERE, and
+    ** SQLite flattens the subquery when there is none. In groups of 32, so
+    ** that a thousand definitions stay within SQLite's expression depth. */
+    sqlite3_str_appendall(s, "\nFROM main.sample_derived WHERE flight = ?1)\nWHERE 0");
     for (int k = 0; ok && k < n; k++) {
-        if (!isnan(bound[k].at_least)) sqlite3_str_appendf(s, "\nOR %s >= %!.17g", text[k], bound[k].at_least);
-        if (!isnan(bound[k].at_most)) sqlite3_str_appendf(s, "\nOR %s <= %!.17g", text[k], bound[k].at_most);
+        if (k % 32 == 0) sqlite3_str_appendall(s, k ? ")\nOR (0" : " OR (0");
+        if (!isnan(bound[k].at_least)) sqlite3_str_appendf(s, " OR v%d >= %!.17g", k, bound[k].at_least);
+        if (!isnan(bound[k].at_most)) sqlite3_str_appendf(s, " OR v%d <= %!.17g", k, bound[k].at_most);
     }
-    sqlite3_str_appendall(s, ") ORDER BY t");
+    sqlite3_str_appendall(s, n ? ")\nORDER BY t" : "\nORDER BY t");
     for (int k = 0; k < n; k++) sqlite3_free(text[k]);
     sqlite3_free(text);
     sqlite3_free(bound);

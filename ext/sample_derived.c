@@ -7,30 +7,40 @@ SQLITE_EXTENSION_INIT3
 **   SELECT phase, vx, vz, vh, vrs_margin_norm FROM sample_derived
 **   WHERE flight = 3 ORDER BY t;
 **
-** (sql/schema.sql's view sample_derived is SELECT * over it, so that the
-** script can drop and create it like its other views.)
+** through sql/schema.sql's view
 **
-** Columns: those of table sample (sql/schema.sql), then height, on_ground,
-** phase, vehicle, rotor_radius, rho, mass, mass_source, vx, vx_source, vz,
-** vh, vrs_margin, vrs_margin_norm, in_vrs. Rows: the samples whose flight is
-** in table flight, in (flight, t) order. Eponymous only: it is there in
+**   CREATE VIEW sample_derived AS
+**   SELECT * FROM hfdm_sample_derived((SELECT id FROM hfdm_database))
+**   WHERE EXISTS (SELECT 1 FROM sample);
+**
+** Columns: those of table sample, then height, on_ground, phase, vehicle,
+** rotor_radius, rho, mass, mass_source, vx, vx_source, vz, vh, vrs_margin,
+** vrs_margin_norm, in_vrs; key (flight, t). Rows: the samples whose flight
+** is in table flight, in (flight, t) order. Eponymous only: it is there in
 ** every connection that loads the extension.
 **
-** Why a virtual table and not a view: a view's derived columns are
-** expressions, and SQLite evaluates an expression anew at each reference
-** (the density five times for one margin), joins flight and vehicle at every
-** row, and reads every column in the VDBE. Here a row reads only the sample
-** columns the statement uses (colUsed) and what those need, and computes
-** each derived value at most once; the flights are visited in id order
-** (table flight with its vehicle) and each one's samples scanned in turn.
+** The hidden argument db is a database id (table hfdm_database): the table
+** reads the database, main or attached, that has it, so the view of an
+** attached database reads that database's samples. Without it: main.
 **
-** Constraints used: flight = (IN becomes one scan a value), t =, >, >=, <,
-** <=; ORDER BY flight, t (or t under flight =) is consumed.
+** Why a virtual table and not a view of expressions: SQLite evaluates an
+** expression anew at each reference (the density five times for one margin),
+** joins flight and vehicle at every row, and reads every column in the VDBE.
+** Here a row reads only the sample columns the statement uses (colUsed) and
+** what those need, and computes each derived value at most once; the flights
+** are visited in id order (table flight with its vehicle) and each one's
+** samples scanned in turn, up to its last sample when the scan gets there.
+** (SQLite cannot know what a virtual table reads: the view's EXISTS on
+** sample tells it, so that INSERT INTO sample ... FROM sample_derived runs
+** from a copy; the bound keeps such a statement on the table alone finite.)
 **
-** SQLITE_VTAB_INNOCUOUS: it reads tables sample, flight and vehicle of main,
-** which any view can read, and writes nothing, so a view or trigger using it
-** can do nothing that plain SQL in that view could not. The view
-** sample_derived and hfdm_detect() over it therefore work with
+** Constraints used: db =, flight = (IN becomes one scan a value), t =, >,
+** >=, <, <=; ORDER BY flight, t (or t under flight =) is consumed.
+**
+** SQLITE_VTAB_INNOCUOUS: it reads tables sample, flight, vehicle and
+** hfdm_database, which any view can read, and writes nothing, so a view or
+** trigger using it can do nothing that plain SQL in that view could not. The
+** view sample_derived and hfdm_detect() over it therefore work with
 ** trusted_schema off, as the view of expressions it replaces did.
 */
 #include <math.h>
@@ -50,7 +60,7 @@ SQLITE_EXTENSION_INIT3
 #define DERIVED_COLUMNS(X) X(height, REAL) X(on_ground, INTEGER) X(phase, TEXT) \
     X(vehicle, TEXT) X(rotor_radius, REAL) X(rho, REAL) X(mass, REAL) X(mass_source, TEXT) \
     X(vx, REAL) X(vx_source, TEXT) X(vz, REAL) X(vh, REAL) X(vrs_margin, REAL) \
-    X(vrs_margin_norm, REAL) X(in_vrs, INTEGER)
+    X(vrs_margin_norm, REAL) X(in_vrs, INTEGER) X(db, HIDDEN)
 
 #define AS_ENUM(name, type) COL_##name,
 enum { SAMPLE_COLUMNS(AS_ENUM) DERIVED_COLUMNS(AS_ENUM) N_COLUMNS };
@@ -96,20 +106,24 @@ static sqlite3_uint64 inputs_of(int col)
 enum { HAVE_PHASE = 1, HAVE_RHO = 2, HAVE_MASS = 4, HAVE_VX = 8, HAVE_VH = 16, HAVE_VRS = 32 };
 
 /* The constraints a plan can use: bit k of xBestIndex's idxNum is term k,
-** and xFilter gets the values of the bits set, in this order. The flight
-** selects the rows of table flight to visit; the t terms are the scan's. */
+** and xFilter gets the values of the bits set, in this order. db picks the
+** database (below), flight the rows of its table flight to visit, the t
+** terms bound each flight's scan. */
+enum { TERM_DB, TERM_FLIGHT, TERM_T_EQ, TERM_T_GT, TERM_T_GE, TERM_T_LT, TERM_T_LE, N_TERMS };
 static const struct {
     int column, op;
     const char *sql;
-} plan_terms[] = {
-    {COL_flight, SQLITE_INDEX_CONSTRAINT_EQ, NULL},
-    {COL_t, SQLITE_INDEX_CONSTRAINT_EQ, "t = ?"},
-    {COL_t, SQLITE_INDEX_CONSTRAINT_GT, "t > ?"},
-    {COL_t, SQLITE_INDEX_CONSTRAINT_GE, "t >= ?"},
-    {COL_t, SQLITE_INDEX_CONSTRAINT_LT, "t < ?"},
-    {COL_t, SQLITE_INDEX_CONSTRAINT_LE, "t <= ?"},
+    double selectivity;          /* for the planner's row estimate */
+} plan_terms[N_TERMS] = {
+    {COL_db, SQLITE_INDEX_CONSTRAINT_EQ, NULL, 1},
+    {COL_flight, SQLITE_INDEX_CONSTRAINT_EQ, NULL, 3e-3},
+    {COL_t, SQLITE_INDEX_CONSTRAINT_EQ, "t = ?", 1e-5},
+    {COL_t, SQLITE_INDEX_CONSTRAINT_GT, "t > ?", 0.3},
+    {COL_t, SQLITE_INDEX_CONSTRAINT_GE, "t >= ?", 0.3},
+    {COL_t, SQLITE_INDEX_CONSTRAINT_LT, "t < ?", 0.3},
+    {COL_t, SQLITE_INDEX_CONSTRAINT_LE, "t <= ?", 0.3},
 };
-enum { N_TERMS = sizeof plan_terms / sizeof plan_terms[0], PLAN_FLIGHT = 1, PLAN_T_EQ = 2 };
+#define PLAN(term) (1 << (term))
 
 typedef struct {
     sqlite3_vtab base;
@@ -120,14 +134,16 @@ typedef struct {
     sqlite3_vtab_cursor base;
     int plan;                    /* of the statements below, -1: none */
     sqlite3_uint64 columns;      /* sample columns the scan reads */
+    char *schema;                /* the database they read */
+    int by_id;                   /* found by an id (column db), else main */
+    sqlite3_value *db_id;        /* its id, or NULL */
     sqlite3_stmt *flights;       /* the flights to visit, with their vehicles, by id */
     sqlite3_stmt *scan;          /* one flight's samples */
     int pos[N_SAMPLE];           /* column of the scan for each sample column, or -1 */
     int eof;
     sqlite3_int64 rowid;
 
-    const char *vehicle;         /* of the current flight (its row in flights) */
-    derived_flight flight;
+    derived_flight flight;       /* the current flight (its row in flights) */
 
     sqlite3_uint64 got;          /* sample columns of the current row read so far */
     int type[N_SAMPLE];          /* their SQLite types */
@@ -162,7 +178,9 @@ static int derived_connect(sqlite3 *db, void *aux, int argc, const char *const *
     for (int col = 0; col < N_COLUMNS; col++)
         sqlite3_str_appendf(s, "%s%s %s", col ? ", " : "CREATE TABLE x(", column_names[col],
                             column_types[col]);
-    sqlite3_str_appendall(s, ")");
+    /* Without rowid: the key is (flight, t), so that the OR optimization,
+    ** which tells rows apart by their key, keeps every row. */
+    sqlite3_str_appendall(s, ", PRIMARY KEY (flight, t)) WITHOUT ROWID");
     char *decl = sqlite3_str_finish(s);
     if (!decl) return SQLITE_NOMEM;
     int rc = sqlite3_declare_vtab(db, decl);
@@ -203,27 +221,30 @@ static int derived_best_index(sqlite3_vtab *vt, sqlite3_index_info *info)
     for (int k = 0; k < N_TERMS; k++) use[k] = -1;
     for (int i = 0; i < info->nConstraint; i++) {
         const struct sqlite3_index_constraint *c = &info->aConstraint[i];
+        /* The database must be known before the scan: not this plan. */
+        if (c->iColumn == COL_db && !c->usable) return SQLITE_CONSTRAINT;
         for (int k = 0; c->usable && k < N_TERMS; k++)
             if (c->iColumn == plan_terms[k].column && c->op == plan_terms[k].op && use[k] < 0)
                 use[k] = i;
     }
-    if (use[1] >= 0) use[2] = use[3] = use[4] = use[5] = -1;   /* t = alone */
-    if (use[2] >= 0) use[3] = -1;                              /* one lower bound */
-    if (use[4] >= 0) use[5] = -1;                              /* one upper bound */
+    if (use[TERM_T_EQ] >= 0) use[TERM_T_GT] = use[TERM_T_GE] = use[TERM_T_LT] = use[TERM_T_LE] = -1;
+    if (use[TERM_T_GT] >= 0) use[TERM_T_GE] = -1;   /* one lower bound */
+    if (use[TERM_T_LT] >= 0) use[TERM_T_LE] = -1;   /* one upper bound */
     int plan = 0, argc = 0;
     double rows = 1e7;
-    for (int bit = 0; bit < N_TERMS; bit++) {
-        if (use[bit] < 0) continue;
-        plan |= 1 << bit;
-        info->aConstraintUsage[use[bit]].argvIndex = ++argc;
-        info->aConstraintUsage[use[bit]].omit = 1;
-        rows *= bit == 0 ? 3e-3 : bit == 1 ? 1e-5 : 0.3;
+    for (int k = 0; k < N_TERMS; k++) {
+        if (use[k] < 0) continue;
+        plan |= PLAN(k);
+        info->aConstraintUsage[use[k]].argvIndex = ++argc;
+        info->aConstraintUsage[use[k]].omit = 1;
+        rows *= plan_terms[k].selectivity;
     }
-    if ((plan & PLAN_FLIGHT) && (plan & PLAN_T_EQ)) info->idxFlags |= SQLITE_INDEX_SCAN_UNIQUE;
+    if ((plan & PLAN(TERM_FLIGHT)) && (plan & PLAN(TERM_T_EQ)))
+        info->idxFlags |= SQLITE_INDEX_SCAN_UNIQUE;
     info->idxNum = plan;
     info->estimatedRows = rows < 1 ? 1 : (sqlite3_int64)rows;
     info->estimatedCost = rows < 1 ? 1 : rows;
-    info->orderByConsumed = order_is_scan(info, plan & PLAN_FLIGHT);
+    info->orderByConsumed = order_is_scan(info, plan & PLAN(TERM_FLIGHT));
     info->idxStr = sqlite3_mprintf("%llx", (unsigned long long)info->colUsed);
     if (!info->idxStr) return SQLITE_NOMEM;
     info->needToFreeIdxStr = 1;
@@ -248,6 +269,8 @@ static int derived_close(sqlite3_vtab_cursor *cur)
     derived_cursor *c = (derived_cursor *)cur;
     sqlite3_finalize(c->flights);
     sqlite3_finalize(c->scan);
+    sqlite3_free(c->schema);
+    sqlite3_value_free(c->db_id);
     sqlite3_free(c);
     return SQLITE_OK;
 }
@@ -259,12 +282,6 @@ static int derived_close(sqlite3_vtab_cursor *cur)
 ** run from a copy for a view) cannot read its own rows without end. */
 static int prepare_plan(derived_cursor *c, int plan, sqlite3_uint64 columns)
 {
-#define FLIGHTS "SELECT f.id, f.vehicle, f.takeoff_mass, f.landing_mass, f.t_first, f.t_last," \
-                " v.rotor_radius, v.empty_mass, v.max_gross_mass" \
-                " FROM main.flight f LEFT JOIN main.vehicle v ON v.vehicle = f.vehicle"
-    static const char one_flight[] = FLIGHTS " WHERE f.id = ?1";
-    static const char all_flights[] = FLIGHTS " ORDER BY f.id";
-#undef FLIGHTS
     derived_vtab *vt = (derived_vtab *)c->base.pVtab;
     sqlite3_finalize(c->flights);
     sqlite3_finalize(c->scan);
@@ -277,18 +294,25 @@ static int prepare_plan(derived_cursor *c, int plan, sqlite3_uint64 columns)
         if (c->pos[col] >= 0) sqlite3_str_appendf(s, "%s%s", n > 1 ? ", " : "SELECT ",
                                                   column_names[col]);
     }
-    sqlite3_str_appendall(s, " FROM main.sample WHERE flight = ?1"
-                             " AND t <= (SELECT max(t) FROM main.sample WHERE flight = ?1)");
-    for (int bit = 1; bit < N_TERMS; bit++)
-        if (plan & (1 << bit)) sqlite3_str_appendf(s, " AND %s", plan_terms[bit].sql);
+    sqlite3_str_appendf(s, " FROM \"%w\".sample WHERE flight = ?1"
+                           " AND t <= (SELECT max(t) FROM \"%w\".sample WHERE flight = ?1)",
+                        c->schema, c->schema);
+    for (int k = TERM_T_EQ; k < N_TERMS; k++)
+        if (plan & PLAN(k)) sqlite3_str_appendf(s, " AND %s", plan_terms[k].sql);
     sqlite3_str_appendall(s, " ORDER BY t");
     char *sql = sqlite3_str_finish(s);
     if (!sql) return SQLITE_NOMEM;
     int rc = sqlite3_prepare_v2(vt->db, sql, -1, &c->scan, NULL);
     sqlite3_free(sql);
     if (rc != SQLITE_OK) return set_error(vt, rc, "table sample", 1);
-    rc = sqlite3_prepare_v2(vt->db, plan & PLAN_FLIGHT ? one_flight : all_flights, -1,
-                            &c->flights, NULL);
+    sql = sqlite3_mprintf("SELECT f.id, f.vehicle, f.takeoff_mass, f.landing_mass, f.t_first,"
+                          " f.t_last, v.rotor_radius, v.empty_mass, v.max_gross_mass"
+                          " FROM \"%w\".flight f LEFT JOIN \"%w\".vehicle v ON v.vehicle = f.vehicle"
+                          " %s", c->schema, c->schema,
+                          plan & PLAN(TERM_FLIGHT) ? "WHERE f.id = ?1" : "ORDER BY f.id");
+    if (!sql) return SQLITE_NOMEM;
+    rc = sqlite3_prepare_v2(vt->db, sql, -1, &c->flights, NULL);
+    sqlite3_free(sql);
     if (rc != SQLITE_OK) return set_error(vt, rc, "tables flight and vehicle", 1);
     c->plan = plan;
     c->columns = columns;
@@ -317,7 +341,6 @@ static int step_row(derived_cursor *c)
             return SQLITE_OK;
         }
         if (rc != SQLITE_ROW) return set_error(vt, rc, "tables flight and vehicle", 0);
-        c->vehicle = (const char *)sqlite3_column_text(c->flights, 1);
         double *f[] = {&c->flight.takeoff_mass, &c->flight.landing_mass, &c->flight.t_first,
                        &c->flight.t_last, &c->flight.rotor_radius, &c->flight.empty_mass,
                        &c->flight.max_gross_mass};
@@ -332,6 +355,86 @@ static int step_row(derived_cursor *c)
     return SQLITE_OK;
 }
 
+static int same_value(sqlite3_value *a, sqlite3_value *b)
+{
+    int n = sqlite3_value_bytes(a);
+    return a && b && sqlite3_value_type(a) == sqlite3_value_type(b) && n == sqlite3_value_bytes(b)
+           && memcmp(sqlite3_value_blob(a), sqlite3_value_blob(b), (size_t)n) == 0;
+}
+
+/* The id in a schema's table hfdm_database, if it has one (else NULL). */
+static sqlite3_value *database_id(sqlite3 *db, const char *schema)
+{
+    char *sql = sqlite3_mprintf("SELECT id FROM \"%w\".hfdm_database", schema);
+    sqlite3_stmt *q = NULL;
+    sqlite3_value *id = NULL;
+    if (sql && sqlite3_prepare_v2(db, sql, -1, &q, NULL) == SQLITE_OK && sqlite3_step(q) == SQLITE_ROW)
+        id = sqlite3_value_dup(sqlite3_column_value(q, 0));
+    sqlite3_finalize(q);
+    sqlite3_free(sql);
+    return id;
+}
+
+/* Names the schemas (but temp) whose id is this one, as 'a' and 'b'; *n of them. */
+static char *schemas_with_id(sqlite3 *db, sqlite3_value *id, int *n)
+{
+    sqlite3_stmt *names;
+    char *found = NULL;
+    *n = 0;
+    if (sqlite3_prepare_v2(db, "SELECT name FROM pragma_database_list WHERE name <> 'temp'", -1,
+                           &names, NULL) != SQLITE_OK)
+        return NULL;
+    while (sqlite3_step(names) == SQLITE_ROW) {
+        const char *name = (const char *)sqlite3_column_text(names, 0);
+        sqlite3_value *other = database_id(db, name);
+        if (same_value(id, other)) {
+            char *more = found ? sqlite3_mprintf("%s' and '%s", found, name) : sqlite3_mprintf("%s", name);
+            sqlite3_free(found);
+            found = more;
+            (*n)++;
+        }
+        sqlite3_value_free(other);
+    }
+    sqlite3_finalize(names);
+    return found;
+}
+
+/* The schema whose table hfdm_database holds this id (the view sample_derived
+** passes its own database's), or main without one; *changed when it is not
+** the one the cursor's statements read. A copy of a database attached next
+** to it has the same id: an error, not a guess. */
+static int find_database(derived_cursor *c, sqlite3_value *id, int *changed)
+{
+    derived_vtab *vt = (derived_vtab *)c->base.pVtab;
+    if (c->schema && (id ? c->by_id && same_value(id, c->db_id) : !c->by_id)) return SQLITE_OK;
+    char *found = NULL, *why = NULL;
+    int n = 1;
+    if (!id) found = sqlite3_mprintf("main");
+    else if (sqlite3_value_type(id) == SQLITE_NULL)
+        why = sqlite3_mprintf("no database id (table hfdm_database is empty; sql/schema.sql makes one)");
+    else if (!(found = schemas_with_id(vt->db, id, &n)) && n == 0)
+        why = sqlite3_mprintf("no attached database has this id in table hfdm_database");
+    else if (n > 1)
+        why = sqlite3_mprintf("databases '%s' have the same id in table hfdm_database (a copy?): "
+                              "give one a new one, UPDATE hfdm_database SET id = randomblob(16)", found);
+    if (why || n != 1) {
+        sqlite3_free(vt->base.zErrMsg);
+        vt->base.zErrMsg = why ? sqlite3_mprintf("hfdm_sample_derived: %s", why) : NULL;
+        sqlite3_free(why);
+        sqlite3_free(found);
+        return vt->base.zErrMsg ? SQLITE_ERROR : SQLITE_NOMEM;
+    }
+    if (!found) return SQLITE_NOMEM;
+    sqlite3_free(c->schema);
+    sqlite3_value_free(c->db_id);
+    c->schema = found;
+    c->by_id = id != NULL;
+    /* What column db reads: the id, also for main when it has one. */
+    c->db_id = id ? sqlite3_value_dup(id) : database_id(vt->db, "main");
+    *changed = 1;
+    return id && !c->db_id ? SQLITE_NOMEM : SQLITE_OK;
+}
+
 static int derived_filter(sqlite3_vtab_cursor *cur, int plan, const char *idx, int argc,
                           sqlite3_value **argv)
 {
@@ -340,15 +443,16 @@ static int derived_filter(sqlite3_vtab_cursor *cur, int plan, const char *idx, i
     sqlite3_uint64 columns = BIT(COL_t);
     for (int col = 0; col < N_COLUMNS; col++)   /* fewer than 64: colUsed is exact */
         if (used & BIT(col)) columns |= inputs_of(col);
-    int rc;
-    if (c->scan && c->plan == plan && c->columns == columns) {
+    int arg = 0, changed = 0;
+    int rc = find_database(c, plan & PLAN(TERM_DB) ? argv[arg++] : NULL, &changed);
+    if (rc != SQLITE_OK) return rc;
+    if (c->scan && !changed && c->plan == plan && c->columns == columns) {
         sqlite3_reset(c->flights);
         sqlite3_reset(c->scan);
     } else if ((rc = prepare_plan(c, plan, columns)) != SQLITE_OK) {
         return rc;
     }
-    int arg = 0;
-    if (plan & PLAN_FLIGHT) sqlite3_bind_value(c->flights, 1, argv[arg++]);
+    if (plan & PLAN(TERM_FLIGHT)) sqlite3_bind_value(c->flights, 1, argv[arg++]);
     for (int k = 2; arg < argc; k++) sqlite3_bind_value(c->scan, k, argv[arg++]);
     sqlite3_bind_null(c->scan, 1);   /* no flight yet: the scan gives nothing */
     c->rowid = 0;
@@ -476,9 +580,7 @@ static int derived_column(sqlite3_vtab_cursor *cur, sqlite3_context *ctx, int co
     case COL_height: result_number(ctx, c->height); break;
     case COL_on_ground: if (c->on_ground >= 0) sqlite3_result_int(ctx, c->on_ground); break;
     case COL_phase: result_text(ctx, flight_phase_name(c->phase)); break;
-    case COL_vehicle:
-        if (c->vehicle) sqlite3_result_text(ctx, c->vehicle, -1, SQLITE_TRANSIENT);
-        break;
+    case COL_vehicle: sqlite3_result_value(ctx, sqlite3_column_value(c->flights, 1)); break;
     case COL_rotor_radius: result_number(ctx, c->flight.rotor_radius); break;
     case COL_rho: result_number(ctx, rho_of(c)); break;
     case COL_mass: result_number(ctx, mass_of(c)); break;
@@ -490,6 +592,9 @@ static int derived_column(sqlite3_vtab_cursor *cur, sqlite3_context *ctx, int co
     case COL_vrs_margin: result_number(ctx, vh_of(c) * margin_of(c)); break;
     case COL_vrs_margin_norm: result_number(ctx, margin_of(c)); break;
     case COL_in_vrs: if (!isnan(margin_of(c))) sqlite3_result_int(ctx, c->margin_norm < 0); break;
+    case COL_db:   /* the argument, as SQLite may check the constraint again */
+        if (c->db_id) sqlite3_result_value(ctx, c->db_id);
+        break;
     }
     return SQLITE_OK;
 }

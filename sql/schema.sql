@@ -116,6 +116,13 @@ INSERT INTO parameter (name, unit, min, max, discrete, description) VALUES
 ON CONFLICT (name) DO UPDATE SET unit = excluded.unit, min = excluded.min, max = excluded.max,
     discrete = excluded.discrete, description = excluded.description;
 
+-- This database's identity, random, made once: view sample_derived passes it
+-- to the extension, which finds by it the database (main or attached) whose
+-- samples to read. A copy of the file has the same id (give it a new one
+-- before attaching both: UPDATE hfdm_database SET id = randomblob(16)).
+CREATE TABLE IF NOT EXISTS hfdm_database (id BLOB NOT NULL);
+INSERT INTO hfdm_database (id) SELECT randomblob(16) WHERE NOT EXISTS (SELECT 1 FROM hfdm_database);
+
 -- The samples, on one time base per flight; the columns are the parameter rows.
 CREATE TABLE IF NOT EXISTS sample (
     flight            INTEGER NOT NULL REFERENCES flight (id) ON DELETE CASCADE,
@@ -375,7 +382,9 @@ FROM sample;
 --   airborne  anything else in the air
 -- NULL when neither weight on skids nor a height is known.
 -- The same phase as sample_derived's (model/derived.c), for readers without
--- the extension; tests/sql/schema.sql checks that the two agree.
+-- the extension; tests/sql/derived.sql checks that the two agree. (Text where
+-- a number belongs, which hfdm-import never writes, is compared as text here
+-- and counts as masked there.)
 -- The views below are written as nested subqueries over one scan of sample,
 -- which SQLite flattens: a query pays only for the columns it reads.
 CREATE VIEW sample_phase AS
@@ -410,10 +419,16 @@ FROM (SELECT *,
 --                    same in units of vh; in_vrs 1 inside, else 0
 -- The rows come from the extension's virtual table hfdm_sample_derived
 -- (ext/sample_derived.c), which computes each derived value once per row
--- (a view of expressions is evaluated anew at every reference). This view
--- only gives it its name here; SQLite flattens it, so a query on it passes
--- its constraints on flight and t to the table.
-CREATE VIEW sample_derived AS SELECT * FROM hfdm_sample_derived;
+-- (a view of expressions is evaluated anew at every reference). SQLite
+-- flattens this view, so a query on it passes its constraints on flight and
+-- t to the table. The view passes the table this database's id (table
+-- hfdm_database), so that in an attached database it reads that database's
+-- samples; and it reads table sample itself (EXISTS), so that SQLite knows it
+-- does: a statement that writes into sample what it reads here runs from a
+-- copy, as for any view.
+CREATE VIEW sample_derived AS
+SELECT * FROM hfdm_sample_derived((SELECT id FROM hfdm_database))
+WHERE EXISTS (SELECT 1 FROM sample);
 
 -- [ext] The air data of sample_derived alone.
 CREATE VIEW sample_air AS

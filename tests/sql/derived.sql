@@ -135,13 +135,47 @@ FROM sample_derived WHERE flight = 4;
 UPDATE flight SET vehicle = 'nomass' WHERE id = 4;
 SELECT 'and a changed flight', vehicle = 'nomass' AND rotor_radius = 5 FROM sample_derived WHERE flight = 4 AND t = 0;
 
--- A statement that inserts into sample what it reads through the table
--- reads each flight as it was when it got there (as from a copy for a view).
+-- Writing into sample what the view reads: SQLite knows that the view reads
+-- sample, and runs the statement from a copy, as for any view.
 INSERT INTO sample (flight, t) SELECT flight, t + 1000 FROM sample_derived WHERE flight = 3;
-SELECT 'inserting into sample what one flight gives: its rows once', count(*) = 82 FROM sample WHERE flight = 3;
-INSERT INTO sample (flight, t) SELECT flight, t + 2000 FROM sample_derived WHERE flight + 0 IN (1, 2);
-SELECT 'and what a scan of every flight gives', count(*) = 2 * 41 FROM sample WHERE t >= 2000;
+SELECT 'inserting into sample what a flight gives: each row once', count(*) = 82 FROM sample WHERE flight = 3;
+INSERT INTO sample (flight, t) SELECT flight + 1, t + 2000 FROM sample_derived WHERE flight < 3;
+SELECT 'into later flights: each row once', count(*) = 2 * 41 FROM sample WHERE t >= 2000;
+INSERT INTO sample (flight, t) SELECT flight, t + 0.25 FROM sample_derived WHERE flight = 5;
+SELECT 'between the samples: each row once', count(*) = 41 FROM sample WHERE flight = 5 AND t <> cast(t AS INTEGER);
+DELETE FROM sample WHERE t >= 1000 OR t <> cast(t AS INTEGER);
+SELECT 'the table alone reads a flight up to its last sample when it gets there',
+       (SELECT count(*) FROM sample_derived WHERE flight = 6) = 41;
+INSERT INTO sample (flight, t) SELECT flight, t + 1000 FROM hfdm_sample_derived WHERE flight = 6;
+SELECT 'so that writing what it gives into sample ends', count(*) = 82 FROM sample WHERE flight = 6;
 DELETE FROM sample WHERE t >= 1000;
+
+-- The OR optimization (two scans, rows told apart by their key) keeps every row.
+SELECT 'OR of two plans', count(*) = 6 + 41 - 1 FROM sample_derived WHERE t = 5 OR flight = 3;
+SELECT 'OR of two flights', count(*) = 10 + 15
+FROM sample_derived WHERE flight = 3 AND t < 10 OR flight = 4 AND t > 26;
+
+-- In an attached database the view reads that database's samples (the view
+-- and the id table as sql/schema.sql makes them).
+ATTACH 'file:aux?mode=memory' AS aux;
+CREATE TABLE aux.hfdm_database (id BLOB NOT NULL);
+INSERT INTO aux.hfdm_database SELECT randomblob(16);
+CREATE TABLE aux.vehicle AS SELECT * FROM main.vehicle;
+CREATE TABLE aux.flight AS SELECT * FROM main.flight WHERE id = 2;
+CREATE TABLE aux.sample AS SELECT * FROM main.sample WHERE flight = 2 AND t < 10;
+UPDATE aux.flight SET vehicle = 'nomass';
+CREATE VIEW aux.sample_derived AS
+SELECT * FROM hfdm_sample_derived((SELECT id FROM hfdm_database))
+WHERE EXISTS (SELECT 1 FROM sample);
+SELECT 'the view of the schema', (SELECT sql FROM aux.sqlite_schema WHERE name = 'sample_derived')
+                                 = (SELECT sql FROM main.sqlite_schema WHERE name = 'sample_derived');
+SELECT 'an attached database: its own samples and flights',
+       count(*) = 10 AND min(vehicle) = 'nomass' AND max(rotor_radius) = 5 FROM aux.sample_derived;
+SELECT 'and main its own', count(*) = 41 AND min(vehicle) = 'Bo105' FROM main.sample_derived WHERE flight = 2;
+SELECT 'both at once', count(*) = 10
+FROM aux.sample_derived a JOIN main.sample_derived m ON m.flight = a.flight AND m.t = a.t
+WHERE m.vehicle = 'Bo105' AND a.vehicle = 'nomass';
+DETACH aux;
 
 PRAGMA trusted_schema = OFF;
 SELECT 'the view under trusted_schema off (innocuous table)', count(*) = 42 FROM sample_derived WHERE flight = 4;

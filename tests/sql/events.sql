@@ -153,6 +153,27 @@ SELECT 'the twin of sink: 9 at t = 3 alone, 12 from 6 to 6.5 s',
        runs = '3.0-3.0:1:9.0@3.0:1 6.0-6.5:2:12.0@6.0:5' FROM ev WHERE definition = 'sink twin';
 SELECT 'sink unchanged beside its twin', count(*) = 3 FROM event WHERE definition = 'sink' AND flight = 1;
 
+-- A window function in a quantity: evaluated over the flight's samples in
+-- time order, the filter on the caution outside it.
+INSERT INTO event_definition (name, quantity, caution, min_duration, max_gap)
+VALUES ('sink onset', 'lag(vz) OVER (ORDER BY t) - vz', 5, 0, 0.25);
+SELECT 'a window function in a quantity', hfdm_detect(1, 'sink onset') > 0;
+SELECT 'its peak, as the window query gives it',
+       (SELECT max(peak) FROM event WHERE definition = 'sink onset' AND flight = 1)
+       = (SELECT max(d) FROM (SELECT lag(vz) OVER (ORDER BY t) - vz AS d FROM sample_derived WHERE flight = 1))
+       AND (SELECT sum(samples) FROM event WHERE definition = 'sink onset' AND flight = 1)
+       = (SELECT count(*) FROM (SELECT lag(vz) OVER (ORDER BY t) - vz AS d FROM sample_derived WHERE flight = 1) WHERE d >= 5);
+DELETE FROM event_definition WHERE name = 'sink onset';
+
+-- A thousand definitions, each its own column: within SQLite's limits.
+WITH RECURSIVE n(i) AS (SELECT 1 UNION ALL SELECT i + 1 FROM n WHERE i < 1000)
+INSERT INTO event_definition (name, quantity, caution, min_duration, max_gap)
+SELECT 'many ' || i, '-vz + ' || i || ' * 1e-9', 5, 0, 0.25 FROM n;
+SELECT 'a thousand definitions in one pass',
+       hfdm_detect(1) > 0 AND (SELECT count(DISTINCT definition) FROM event WHERE definition LIKE 'many %') = 1000;
+DELETE FROM event WHERE definition LIKE 'many %';
+DELETE FROM event_definition WHERE name LIKE 'many %';
+
 -- vrs_margin_norm(): the margin in units of vh, with one evaluation of vh.
 SELECT 'vrs_margin_norm is vrs_margin / vh',
        abs(vrs_margin_norm(2, -8, 9.1) - vrs_margin(2, -8, 9.1) / 9.1) < 1e-12
