@@ -106,12 +106,13 @@ static int blank(const char *s)
     return *s == 0;
 }
 
-/* Prepares "SELECT (condition), (quantity) FROM sample_derived" alone, so that
-** a bad expression is reported with the name of its definition, and refuses
-** anything but one read-only expression each. */
+/* Prepares "SELECT (condition), (quantity) FROM sample_derived WHERE 0"
+** alone, so that a bad expression is reported with the name of its
+** definition, and refuses anything but one read-only expression each that
+** is not an aggregate (a query of aggregates gives a row even from no row). */
 static int validate(detector *d, const definition *def)
 {
-    char *sql = sqlite3_mprintf("SELECT (\n%s\n), (\n%s\n) FROM main.sample_derived",
+    char *sql = sqlite3_mprintf("SELECT (\n%s\n), (\n%s\n) FROM main.sample_derived WHERE 0",
                                 blank(def->condition) ? "1" : def->condition, def->quantity);
     if (!sql) return SQLITE_NOMEM;
     sqlite3_stmt *st = NULL;
@@ -122,6 +123,9 @@ static int validate(detector *d, const definition *def)
     else if (!st || sqlite3_column_count(st) != 2 || !blank(tail) || !sqlite3_stmt_readonly(st))
         rc = fail(d, "definition '%s': the condition and the quantity must each be one "
                      "expression over the columns of sample_derived", def->name);
+    else if (sqlite3_step(st) == SQLITE_ROW)   /* a row from no sample: an aggregate */
+        rc = fail(d, "definition '%s': the condition and the quantity are per sample, "
+                     "not aggregates", def->name);
     sqlite3_finalize(st);
     sqlite3_free(sql);
     return rc;

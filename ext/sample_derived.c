@@ -357,46 +357,62 @@ static int step_row(derived_cursor *c)
 
 static int same_value(sqlite3_value *a, sqlite3_value *b)
 {
+    if (!a || !b || sqlite3_value_type(a) != sqlite3_value_type(b)) return 0;
     int n = sqlite3_value_bytes(a);
-    return a && b && sqlite3_value_type(a) == sqlite3_value_type(b) && n == sqlite3_value_bytes(b)
-           && memcmp(sqlite3_value_blob(a), sqlite3_value_blob(b), (size_t)n) == 0;
+    return n == sqlite3_value_bytes(b) && memcmp(sqlite3_value_blob(a), sqlite3_value_blob(b), (size_t)n) == 0;
 }
 
-/* The id in a schema's table hfdm_database, if it has one (else NULL). */
-static sqlite3_value *database_id(sqlite3 *db, const char *schema)
+/* The first row of a one-column query into *out (NULL for no row). */
+static int first_value(sqlite3 *db, char *sql, sqlite3_value **out)
 {
-    char *sql = sqlite3_mprintf("SELECT id FROM \"%w\".hfdm_database", schema);
     sqlite3_stmt *q = NULL;
-    sqlite3_value *id = NULL;
-    if (sql && sqlite3_prepare_v2(db, sql, -1, &q, NULL) == SQLITE_OK && sqlite3_step(q) == SQLITE_ROW)
-        id = sqlite3_value_dup(sqlite3_column_value(q, 0));
-    sqlite3_finalize(q);
+    *out = NULL;
+    int rc = sql ? sqlite3_prepare_v2(db, sql, -1, &q, NULL) : SQLITE_NOMEM;
     sqlite3_free(sql);
-    return id;
+    if (rc == SQLITE_OK && (rc = sqlite3_step(q)) == SQLITE_ROW)
+        rc = (*out = sqlite3_value_dup(sqlite3_column_value(q, 0))) ? SQLITE_DONE : SQLITE_NOMEM;
+    sqlite3_finalize(q);
+    return rc == SQLITE_DONE ? SQLITE_OK : rc;
 }
 
-/* Names the schemas (but temp) whose id is this one, as 'a' and 'b'; *n of them. */
-static char *schemas_with_id(sqlite3 *db, sqlite3_value *id, int *n)
+/* The id in a schema's table hfdm_database into *id, NULL if it has none. */
+static int database_id(sqlite3 *db, const char *schema, sqlite3_value **id)
+{
+    sqlite3_value *has;
+    int rc = first_value(db, sqlite3_mprintf("SELECT 1 FROM \"%w\".sqlite_schema WHERE type = 'table'"
+                                             " AND name = 'hfdm_database'", schema), &has);
+    *id = NULL;
+    if (rc == SQLITE_OK && has)
+        rc = first_value(db, sqlite3_mprintf("SELECT id FROM \"%w\".hfdm_database", schema), id);
+    sqlite3_value_free(has);
+    return rc;
+}
+
+/* Names the schemas (but temp) whose id is this one, as 'a' and 'b', into
+** *found; *n of them. */
+static int schemas_with_id(sqlite3 *db, sqlite3_value *id, char **found, int *n)
 {
     sqlite3_stmt *names;
-    char *found = NULL;
+    *found = NULL;
     *n = 0;
-    if (sqlite3_prepare_v2(db, "SELECT name FROM pragma_database_list WHERE name <> 'temp'", -1,
-                           &names, NULL) != SQLITE_OK)
-        return NULL;
-    while (sqlite3_step(names) == SQLITE_ROW) {
+    int rc = sqlite3_prepare_v2(db, "SELECT name FROM pragma_database_list WHERE name <> 'temp'",
+                                -1, &names, NULL);
+    while (rc == SQLITE_OK && sqlite3_step(names) == SQLITE_ROW) {
         const char *name = (const char *)sqlite3_column_text(names, 0);
-        sqlite3_value *other = database_id(db, name);
+        sqlite3_value *other;
+        if ((rc = database_id(db, name, &other)) != SQLITE_OK) break;
         if (same_value(id, other)) {
-            char *more = found ? sqlite3_mprintf("%s' and '%s", found, name) : sqlite3_mprintf("%s", name);
-            sqlite3_free(found);
-            found = more;
+            char *more = *found ? sqlite3_mprintf("%s' and '%s", *found, name)
+                                : sqlite3_mprintf("%s", name);
+            sqlite3_free(*found);
+            *found = more;
             (*n)++;
+            if (!more) rc = SQLITE_NOMEM;
         }
         sqlite3_value_free(other);
     }
     sqlite3_finalize(names);
-    return found;
+    return rc;
 }
 
 /* The schema whose table hfdm_database holds this id (the view sample_derived
@@ -408,12 +424,14 @@ static int find_database(derived_cursor *c, sqlite3_value *id, int *changed)
     derived_vtab *vt = (derived_vtab *)c->base.pVtab;
     if (c->schema && (id ? c->by_id && same_value(id, c->db_id) : !c->by_id)) return SQLITE_OK;
     char *found = NULL, *why = NULL;
-    int n = 1;
+    int n = 1, rc = SQLITE_OK;
     if (!id) found = sqlite3_mprintf("main");
     else if (sqlite3_value_type(id) == SQLITE_NULL)
         why = sqlite3_mprintf("no database id (table hfdm_database is empty; sql/schema.sql makes one)");
-    else if (!(found = schemas_with_id(vt->db, id, &n)) && n == 0)
-        why = sqlite3_mprintf("no attached database has this id in table hfdm_database");
+    else if ((rc = schemas_with_id(vt->db, id, &found, &n)) != SQLITE_OK)
+        return set_error(vt, rc, "table hfdm_database", 0);
+    else if (n == 0)
+        why = sqlite3_mprintf("no database, main or attached, has this id in table hfdm_database");
     else if (n > 1)
         why = sqlite3_mprintf("databases '%s' have the same id in table hfdm_database (a copy?): "
                               "give one a new one, UPDATE hfdm_database SET id = randomblob(16)", found);
@@ -425,12 +443,16 @@ static int find_database(derived_cursor *c, sqlite3_value *id, int *changed)
         return vt->base.zErrMsg ? SQLITE_ERROR : SQLITE_NOMEM;
     }
     if (!found) return SQLITE_NOMEM;
+    sqlite3_value *own = NULL;   /* what column db reads: the id, also main's own */
+    if (!id && (rc = database_id(vt->db, "main", &own)) != SQLITE_OK) {
+        sqlite3_free(found);
+        return set_error(vt, rc, "table hfdm_database", 0);
+    }
     sqlite3_free(c->schema);
     sqlite3_value_free(c->db_id);
     c->schema = found;
     c->by_id = id != NULL;
-    /* What column db reads: the id, also for main when it has one. */
-    c->db_id = id ? sqlite3_value_dup(id) : database_id(vt->db, "main");
+    c->db_id = id ? sqlite3_value_dup(id) : own;
     *changed = 1;
     return id && !c->db_id ? SQLITE_NOMEM : SQLITE_OK;
 }
