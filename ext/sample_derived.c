@@ -141,7 +141,6 @@ typedef struct {
     sqlite3_stmt *scan;          /* one flight's samples */
     int pos[N_SAMPLE];           /* column of the scan for each sample column, or -1 */
     int eof;
-    sqlite3_int64 rowid;
 
     derived_flight flight;       /* the current flight (its row in flights) */
 
@@ -351,7 +350,6 @@ static int step_row(derived_cursor *c)
     c->eof = 0;
     c->got = 0;
     c->have = 0;
-    c->rowid++;
     return SQLITE_OK;
 }
 
@@ -477,7 +475,6 @@ static int derived_filter(sqlite3_vtab_cursor *cur, int plan, const char *idx, i
     if (plan & PLAN(TERM_FLIGHT)) sqlite3_bind_value(c->flights, 1, argv[arg++]);
     for (int k = 2; arg < argc; k++) sqlite3_bind_value(c->scan, k, argv[arg++]);
     sqlite3_bind_null(c->scan, 1);   /* no flight yet: the scan gives nothing */
-    c->rowid = 0;
     return step_row(c);
 }
 
@@ -491,10 +488,12 @@ static int derived_eof(sqlite3_vtab_cursor *cur)
     return ((derived_cursor *)cur)->eof;
 }
 
+/* Not called: the table is WITHOUT ROWID (its key is flight, t). */
 static int derived_rowid(sqlite3_vtab_cursor *cur, sqlite3_int64 *rowid)
 {
-    *rowid = ((derived_cursor *)cur)->rowid;
-    return SQLITE_OK;
+    (void)cur;
+    *rowid = 0;
+    return SQLITE_ERROR;
 }
 
 /* Reads the row's sample column col once: its type and, for a number, its value. */
