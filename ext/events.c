@@ -90,15 +90,6 @@ static char *column_copy(sqlite3_stmt *st, int c)
     return s ? sqlite3_mprintf("%s", s) : NULL;
 }
 
-/* A column as a number, NAN for NULL and text. Through sqlite3_value: each
-** sqlite3_column_* call takes the connection's mutex, and this is per row. */
-static double column_number(sqlite3_stmt *st, int c)
-{
-    sqlite3_value *v = sqlite3_column_value(st, c);
-    int type = sqlite3_value_type(v);
-    return type == SQLITE_INTEGER || type == SQLITE_FLOAT ? sqlite3_value_double(v) : NAN;
-}
-
 static int blank(const char *s)
 {
     if (!s) return 1;
@@ -160,9 +151,10 @@ static int load_definitions(detector *d, const char *only)
         const char *peak = (const char *)sqlite3_column_text(st, 3);
         def->rule.direction = peak && strcmp(peak, "min") == 0 ? RUN_PEAK_MIN
                             : peak && strcmp(peak, "max") == 0 ? RUN_PEAK_MAX : 0;
-        for (int l = 0; l < RUN_MAX_LEVELS; l++) def->rule.threshold[l] = column_number(st, 4 + l);
-        def->rule.min_duration = column_number(st, 7);
-        def->rule.max_gap = column_number(st, 8);
+        for (int l = 0; l < RUN_MAX_LEVELS; l++)
+            def->rule.threshold[l] = hfdm_column_number(st, 4 + l);
+        def->rule.min_duration = hfdm_column_number(st, 7);
+        def->rule.max_gap = hfdm_column_number(st, 8);
     }
     if (rc != SQLITE_DONE && rc != SQLITE_NOMEM)
         fail(d, "cannot read event_definition: %s", sqlite3_errmsg(d->db));
@@ -299,10 +291,10 @@ static int scan_flight(detector *d, sqlite3_stmt *pass, sqlite3_int64 flight,
     int rc;
     run_event ev;
     while ((rc = sqlite3_step(pass)) == SQLITE_ROW) {
-        double t = column_number(pass, 0), lat = column_number(pass, 1),
-               lon = column_number(pass, 2);
+        double t = hfdm_column_number(pass, 0), lat = hfdm_column_number(pass, 1),
+               lon = hfdm_column_number(pass, 2);
         if (isnan(t)) continue;
-        for (int k = 0; k < n_values; k++) values[k] = column_number(pass, 3 + k);
+        for (int k = 0; k < n_values; k++) values[k] = hfdm_column_number(pass, 3 + k);
         for (int c = 0; c < n_cols; c++) {
             int got = run_finder_step(&finders[c], t, values[value_of[c]], lat, lon, &ev);
             if (got < 0) {

@@ -35,6 +35,15 @@ int hfdm_arg_double(sqlite3_value *v, double *out)
     return isfinite(*out);
 }
 
+double hfdm_column_number(sqlite3_stmt *st, int c)
+{
+    /* Through sqlite3_value: each sqlite3_column_* call takes the
+    ** connection's mutex. */
+    sqlite3_value *v = sqlite3_column_value(st, c);
+    int type = sqlite3_value_type(v);
+    return type == SQLITE_INTEGER || type == SQLITE_FLOAT ? sqlite3_value_double(v) : NAN;
+}
+
 static void version_func(sqlite3_context *ctx, int argc, sqlite3_value **argv)
 {
     (void)argc;

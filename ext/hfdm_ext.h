@@ -30,6 +30,9 @@ int hfdm_register_table(sqlite3 *db, const hfdm_function *f, int n, void *user_d
 ** not a number, NaN and infinities (the caller then returns NULL). */
 int hfdm_arg_double(sqlite3_value *v, double *out);
 
+/* A result column as a number: NAN for NULL, text and blobs (a masked value). */
+double hfdm_column_number(sqlite3_stmt *st, int c);
+
 int hfdm_register_vrs(sqlite3 *db);
 int hfdm_register_units(sqlite3 *db);
 int hfdm_register_rollover(sqlite3 *db);

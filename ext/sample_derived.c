@@ -318,15 +318,6 @@ static int prepare_plan(derived_cursor *c, int plan, sqlite3_uint64 columns)
     return SQLITE_OK;
 }
 
-/* A column as a number, NAN for NULL and text. Through sqlite3_value: the
-** sqlite3_column_* calls take the connection's mutex each. */
-static double value_number(sqlite3_stmt *st, int i)
-{
-    sqlite3_value *v = sqlite3_column_value(st, i);
-    int type = sqlite3_value_type(v);
-    return type == SQLITE_FLOAT || type == SQLITE_INTEGER ? sqlite3_value_double(v) : NAN;
-}
-
 /* Steps to the next sample: the scan's next row, else the next flight's first. */
 static int step_row(derived_cursor *c)
 {
@@ -343,7 +334,7 @@ static int step_row(derived_cursor *c)
         double *f[] = {&c->flight.takeoff_mass, &c->flight.landing_mass, &c->flight.t_first,
                        &c->flight.t_last, &c->flight.rotor_radius, &c->flight.empty_mass,
                        &c->flight.max_gross_mass};
-        for (int k = 0; k < 7; k++) *f[k] = value_number(c->flights, 2 + k);
+        for (int k = 0; k < 7; k++) *f[k] = hfdm_column_number(c->flights, 2 + k);
         sqlite3_reset(c->scan);
         sqlite3_bind_value(c->scan, 1, sqlite3_column_value(c->flights, 0));
     }
